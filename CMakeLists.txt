@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(packsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every dependency is a Debian package (scripts/install-deps.sh installs them).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# packsim_core: everything that does not touch Bullet, compiled once.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
+  src/scenario/*.cpp src/geometry/*.cpp src/io/*.cpp src/feeders/*.cpp src/run/*.cpp)
+add_library(packsim_core STATIC ${CORE_SOURCES})
+target_include_directories(packsim_core PUBLIC src)
+target_compile_definitions(packsim_core PUBLIC PACKSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(packsim_core PUBLIC Eigen3::Eigen assimp::assimp tomlplusplus::tomlplusplus
+                                          nlohmann_json::nlohmann_json Threads::Threads)
+
+# packsim_sim_<precision>: the only Bullet user (src/sim), compiled once per Bullet precision.
+# Float and double Bullet export the same symbols, so they cannot share one binary: the
+# program is built twice (packsim and packsim-double) and `packsim` hands a run whose
+# solver.precision is "double" to its sibling.
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)
+foreach(prec float double)
+  add_library(packsim_sim_${prec} STATIC ${SIM_SOURCES})
+  target_include_directories(packsim_sim_${prec} PUBLIC src)
+  target_link_libraries(packsim_sim_${prec} PUBLIC Eigen3::Eigen)
+endforeach()
+target_link_libraries(packsim_sim_float PRIVATE PkgConfig::BULLET)
+target_link_libraries(packsim_sim_double PRIVATE PkgConfig::BULLET64)
+target_link_libraries(packsim_sim_float INTERFACE PkgConfig::BULLET)
+target_link_libraries(packsim_sim_double INTERFACE PkgConfig::BULLET64)
+
+add_executable(packsim src/cli/main.cpp)
+target_link_libraries(packsim PRIVATE packsim_core packsim_sim_float CLI11::CLI11)
+add_executable(packsim-double src/cli/main.cpp)
+target_link_libraries(packsim-double PRIVATE packsim_core packsim_sim_double CLI11::CLI11)
+set_target_properties(packsim packsim-double PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(PACKSIM_TESTS "Build the test suite" ON)
+if(PACKSIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,22 @@
+// Convex hull of a small point set as its face planes (outward normals here, unlike Plane's
+// inward convention, because a hull has no inside yet). Exact enough for containers of up to
+// a few hundred vertices: every face is checked against every point.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace packsim {
+
+struct HullFace {
+  Eigen::Vector3d outward_normal;  // unit
+  double offset_m;                 // outward_normal.dot(p) == offset_m on the face
+  std::vector<int> vertices;       // indices of the input points on this face
+};
+
+// Throws GeometryError(key "container.vertices") when the points do not span a volume
+// (fewer than 4 points, all coplanar, or a relative thickness below 1e-9).
+std::vector<HullFace> convex_hull_faces(const std::vector<Eigen::Vector3d>& points);
+
+}  // namespace packsim

@@ -1,0 +1,123 @@
+// ScenarioSpec: everything a run needs, as plain data in SI units.
+// Produced by read_scenario() (scenario_reader.h), checked by validate() (validate.h),
+// written back by write_resolved_toml() (scenario_writer.h). No Bullet, no I/O here.
+// Every field and its scenario key, unit and default is documented in scenarios/README.md.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/source_loc.h"
+
+namespace packsim {
+
+enum class ContainerKind { Tetra1, Tetra2, Tetra3, Tetra4, Tetra5, Corner, Box, Cylinder, Hull, Mesh };
+enum class ParticleShape { Sphere, Cube };
+enum class Precision { Float, Double };
+enum class StopWhen { Settled, Time };
+
+// The wall material of the container. Pair values are mixed with the particle's (sim/contact_mixing.h).
+struct WallMaterialSpec {
+  double friction = 0.3;          // sliding friction coefficient, dimensionless
+  double rolling_friction = 0.001;  // rolling friction coefficient, dimensionless (torque arm / radius)
+  double restitution = 0.5;       // coefficient of restitution, dimensionless
+};
+
+struct ContainerSpec {
+  ContainerKind kind = ContainerKind::Tetra1;
+  double edge_m = 0.15;                        // tetra1..5, corner: the 'a' of Table 1
+  std::array<double, 3> size_m{0.1, 0.1, 0.1};  // box: inner x, y extent and height
+  double radius_m = 0.05;                      // cylinder: inner radius
+  double height_m = 0.1;                       // cylinder: height
+  int sides = 64;                              // cylinder: sides of the polygonal prism standing in for it
+  std::vector<std::array<double, 3>> vertices_m;  // hull: points whose convex hull is the cavity
+  std::string file;                            // mesh: path to STL/OBJ/PLY (relative to the scenario file)
+  double scale = 1.0;                          // mesh: factor from file units to metres
+  WallMaterialSpec wall;
+};
+
+struct ParticlesSpec {
+  ParticleShape shape = ParticleShape::Sphere;
+  int count = 200;
+  double diameter_m = 0.005;  // spheres
+  double edge_m = 0.005;      // cubes: outer edge, rounding included
+  double rounding_m = 0.0005;  // cubes: edge/corner rounding radius (= Bullet collision margin)
+};
+
+// One particle material. Several materials mix in one feed, drawn with probability `fraction`.
+// Materials are keyed by name in the file; their type index (dump column `type`) is their
+// 1-based position in name order.
+struct MaterialSpec {
+  std::string name = "default";
+  double density_kg_per_m3 = 2500.0;
+  double friction = 0.3;
+  double rolling_friction = 0.001;
+  double restitution = 0.5;
+  std::optional<double> stiffness_n_per_m;   // soft contact: only when given (with damping)
+  std::optional<double> damping_n_s_per_m;
+  double fraction = 1.0;  // relative feed probability
+};
+
+struct FeedSpec {
+  int batch = 1;                      // N_B
+  double interval_s = 0.5;            // T_B
+  std::optional<double> height_m;     // release height of centres; default: rim height - 1 size
+  std::optional<double> above_bed_m;  // if set: release at most this far above the top particle centre
+  double clearance_m = 0.0;           // extra gap kept from walls and other particles at release
+  double speed_m_per_s = 0.0;         // initial speed of a fed particle (random direction in the lower hemisphere)
+  double spin_rad_per_s = 0.0;        // initial angular speed, random axis
+};
+
+struct SolverSpec {
+  double timestep_s = 1e-3;
+  int substeps = 1;
+  int iterations = 10;
+  Precision precision = Precision::Float;
+  bool split_impulse = true;
+  bool sleeping = true;
+  std::optional<double> sleep_linear_m_per_s;    // default: 3 particle sizes per second
+  std::optional<double> sleep_angular_rad_per_s;  // default: 6 rad/s
+  double sleep_time_s = 0.1;
+};
+
+struct StopSpec {
+  StopWhen when = StopWhen::Settled;
+  std::optional<double> time_s;             // Time: run to this time; Settled: give up at it
+  std::optional<double> rest_speed_m_per_s;  // Settled: max speed below this...
+  double rest_time_s = 0.05;                // ...for this long, after everything is fed
+};
+
+struct OutputSpec {
+  double trajectory_interval_s = 0.0;  // 0 = no trajectory dump
+  double timeseries_interval_s = 0.05;
+};
+
+struct ScenarioSpec {
+  std::string source_file;  // the scenario file as given (for messages and relative paths)
+  std::uint64_t seed = 1;
+  double gravity_m_per_s2 = 9.81;  // along -z; 0 switches gravity off
+  ContainerSpec container;
+  ParticlesSpec particles;
+  std::vector<MaterialSpec> materials{MaterialSpec{}};  // never empty after reading
+  FeedSpec feed;
+  SolverSpec solver;
+  StopSpec stop;
+  OutputSpec output;
+  // Where each dotted key came from (file:line:column, or "--set"); used by validate().
+  std::map<std::string, SourceLoc> locations;
+};
+
+// The particle's characteristic size: sphere diameter or cube edge. Dimensionless outputs
+// (E_g = sum z/d, overlaps as fractions of d) and the internal length unit use it.
+double particle_size_m(const ParticlesSpec& p);
+
+const char* to_string(ContainerKind k);
+const char* to_string(ParticleShape s);
+const char* to_string(Precision p);
+const char* to_string(StopWhen w);
+
+}  // namespace packsim
