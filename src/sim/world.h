@@ -1,0 +1,121 @@
+// World: the rigid-body simulation, and the only code that talks to Bullet.
+// Its API is in SI units; internally lengths are measured in `length_unit_m` (the particle
+// size) and masses in `mass_unit_kg`, so Bullet sees bodies of size ~1, which is what its
+// tolerances (collision margin 0.04, contact breaking threshold 0.02, split-impulse
+// penetration threshold -0.04, all absolute lengths) are tuned for. Time stays in seconds.
+// World steps physics; it does not parse, feed, analyse or render.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "geometry/plane.h"
+#include "geometry/triangle_mesh.h"
+
+namespace packsim {
+
+struct WorldSettings {
+  double length_unit_m = 1.0;  // Bullet length unit (choose the particle size)
+  double mass_unit_kg = 1.0;   // Bullet mass unit (choose one particle's mass)
+  double gravity_m_per_s2 = 9.81;  // along -z; 0 = no gravity effect
+  double timestep_s = 1e-3;        // one step()
+  int substeps = 1;                // Bullet fixed steps per step()
+  int iterations = 10;             // sequential-impulse solver iterations
+  bool split_impulse = true;
+  bool sleeping = true;
+  double sleep_linear_m_per_s = 0.015;
+  double sleep_angular_rad_per_s = 6.0;
+  double sleep_time_s = 0.1;  // below both thresholds this long -> asleep
+  bool deterministic_pairs = true;  // sort the overlapping-pair cache (btDispatcherInfo)
+};
+
+// Contact properties of one body; pair values are mixed (contact_mixing.h).
+struct ContactMaterial {
+  double friction = 0.3;
+  double rolling_friction = 0.001;  // dimensionless: rolling torque / (normal force x radius)
+  double restitution = 0.5;
+  std::optional<double> stiffness_n_per_m;  // soft contact, with damping
+  std::optional<double> damping_n_s_per_m;
+};
+
+enum class BodyShape { Sphere, Box };
+
+struct BodySpec {
+  BodyShape shape = BodyShape::Sphere;
+  double radius_m = 0.0025;            // sphere
+  Eigen::Vector3d half_extents_m{0, 0, 0};  // box, outer (rounding included)
+  double rounding_m = 0.0;             // box: edge rounding radius = Bullet margin
+  double mass_kg = 1.0;
+  Eigen::Vector3d position_m{0, 0, 0};
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body -> world
+  Eigen::Vector3d velocity_m_per_s{0, 0, 0};
+  Eigen::Vector3d angular_velocity_rad_per_s{0, 0, 0};
+  ContactMaterial material;
+  int type = 1;  // material index from 1, carried to the dump
+};
+
+struct BodyState {
+  Eigen::Vector3d position_m;
+  Eigen::Quaterniond orientation;
+  Eigen::Vector3d velocity_m_per_s;
+  Eigen::Vector3d angular_velocity_rad_per_s;
+  bool awake;
+};
+
+// Work the solver did, summed over all step() calls (used to show effect selection).
+struct SolverCounters {
+  std::uint64_t contact_rows = 0;
+  std::uint64_t friction_rows = 0;
+  std::uint64_t rolling_friction_rows = 0;
+  std::uint64_t solver_calls = 0;
+};
+
+using BodyId = int;  // dense, in order of creation
+
+class World {
+ public:
+  explicit World(const WorldSettings& settings);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Static walls: inward half-spaces (exact for convex containers) or a triangle mesh.
+  void add_wall_planes(const std::vector<Plane>& walls, const ContactMaterial& material);
+  void add_wall_mesh(const TriangleMesh& mesh, const ContactMaterial& material);
+  BodyId add_body(const BodySpec& spec);
+
+  // One time step of settings.timestep_s (settings.substeps Bullet steps).
+  void step();
+
+  int body_count() const;
+  BodyState state(BodyId id) const;
+  const BodySpec& spec(BodyId id) const;
+  int awake_count() const;
+  bool all_asleep() const { return awake_count() == 0; }
+  double kinetic_energy_j() const;
+  double max_speed_m_per_s() const;
+  // Bring every body out of sleep (e.g. before a time-dependent effect starts).
+  void wake_all();
+
+  const WorldSettings& settings() const;
+  const SolverCounters& solver_counters() const;
+  // Names of the physical effects this world creates work for: gravity, friction,
+  // rolling_friction, restitution, soft_contact. An effect not listed costs nothing.
+  std::vector<std::string> active_effects() const;
+
+  // "float" or "double": the Bullet build this binary is linked with.
+  static const char* bullet_precision();
+  static int bullet_version();  // e.g. 324
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace packsim

@@ -1,0 +1,196 @@
+// World against closed-form motion. Lengths in SI; the World's internal unit is the
+// particle size d, as in a run.
+#include "sim/world.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace packsim {
+namespace {
+
+constexpr double kG = 9.81;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kD = 0.005;  // the paper's 5 mm spheres
+
+WorldSettings test_settings(double dt_s, double size_m = kD) {
+  WorldSettings s;
+  s.length_unit_m = size_m;
+  s.mass_unit_kg = 2500 * kPi * std::pow(size_m, 3) / 6;
+  s.gravity_m_per_s2 = kG;
+  s.timestep_s = dt_s;
+  s.iterations = 10;
+  s.sleeping = false;  // these tests start bodies at rest on purpose
+  return s;
+}
+
+BodySpec sphere_at(const Eigen::Vector3d& p, double d = kD) {
+  BodySpec b;
+  b.shape = BodyShape::Sphere;
+  b.radius_m = d / 2;
+  b.mass_kg = 2500 * kPi * std::pow(d, 3) / 6;
+  b.position_m = p;
+  b.material.rolling_friction = 0.0;
+  return b;
+}
+
+void run_for(World& w, double t_s) {
+  const int n = int(std::lround(t_s / w.settings().timestep_s));
+  for (int i = 0; i < n; ++i) w.step();
+}
+
+TEST(FreeFall, MatchesBallisticMotion) {
+  const double t_s = 0.3, z0_m = 0.5;
+  for (double dt_s : {1.0 / 240, 1e-3}) {
+    World w(test_settings(dt_s));
+    const BodyId b = w.add_body(sphere_at({0, 0, z0_m}));
+    run_for(w, t_s);
+    // Semi-implicit Euler falls an extra g*dt*t/2; allow exactly that, plus float round-off:
+    // each step rounds the position (~z0/d = 100 units) to 2^-24 relative, n steps at most n times.
+    const double exact = z0_m - 0.5 * kG * t_s * t_s;
+    const double n_steps = t_s / dt_s;
+    const double roundoff = n_steps * std::ldexp(z0_m, -24);
+    EXPECT_NEAR(w.state(b).position_m.z(), exact, 0.5 * kG * dt_s * t_s + roundoff) << "dt " << dt_s;
+    EXPECT_NEAR(w.state(b).velocity_m_per_s.z(), -kG * t_s, 1e-4 * kG * t_s) << "dt " << dt_s;
+  }
+}
+
+TEST(RestingContact, SphereOnPlaneBarelyPenetrates) {
+  World w(test_settings(1e-3));
+  w.add_wall_planes({Plane{{0, 0, 1}, 0.0}}, ContactMaterial{});
+  const BodyId b = w.add_body(sphere_at({0, 0, 2 * kD}));
+  run_for(w, 1.0);
+  const BodyState s = w.state(b);
+  // Bullet resolves penetration with split impulse; at rest the overlap should be a tiny
+  // fraction of d (the probe of this container measured ~0.002 d at this step).
+  EXPECT_LT(std::abs(s.position_m.z() - kD / 2), 0.01 * kD);
+  EXPECT_LT(s.velocity_m_per_s.norm(), 0.01 * kD / 1e-3);
+}
+
+// Inclined plane through the origin rising along +x at angle theta: inward normal
+// (-sin, 0, cos); down-slope direction (-cos, 0, -sin).
+Plane incline(double theta) { return Plane{{-std::sin(theta), 0, std::cos(theta)}, 0.0}; }
+
+TEST(Incline, SphereRollsWithFiveSeventhsOfGSinTheta) {
+  const double theta = 20.0 * kPi / 180, t_s = 0.3;
+  World w(test_settings(1e-3));
+  ContactMaterial grip;
+  grip.friction = 0.5;  // rolling without slip needs mu >= (2/7) tan(theta) = 0.10
+  grip.rolling_friction = 0.0;
+  grip.restitution = 0.0;
+  w.add_wall_planes({incline(theta)}, grip);
+  const Eigen::Vector3d normal = incline(theta).normal;
+  const Eigen::Vector3d down(-std::cos(theta), 0, -std::sin(theta));
+  BodySpec s = sphere_at(normal * (kD / 2));
+  s.material = grip;
+  const BodyId b = w.add_body(s);
+  run_for(w, t_s);
+  const double travelled = (w.state(b).position_m - normal * (kD / 2)).dot(down);
+  const double expected = 0.5 * (5.0 / 7.0) * kG * std::sin(theta) * t_s * t_s;
+  // 1 %: the time discretisation alone gives dt/t = 0.3 %; the rest is the solver's
+  // contact and friction rows at 10 iterations.
+  EXPECT_NEAR(travelled, expected, 0.01 * expected);
+  // And it rolls: angular speed matches v / r within the same tolerance.
+  const double v = w.state(b).velocity_m_per_s.norm();
+  EXPECT_NEAR(w.state(b).angular_velocity_rad_per_s.norm() * kD / 2, v, 0.01 * v);
+}
+
+TEST(Incline, CubeSlidesWithFriction) {
+  const double theta = 30.0 * kPi / 180, mu = 0.3, t_s = 0.3, edge = 0.01;
+  World w(test_settings(1e-3, edge));
+  ContactMaterial m;
+  m.friction = mu;  // identical wall and cube friction mix to mu itself
+  m.rolling_friction = 0.0;
+  m.restitution = 0.0;
+  w.add_wall_planes({incline(theta)}, m);
+  const Eigen::Vector3d normal = incline(theta).normal;
+  const Eigen::Vector3d down(-std::cos(theta), 0, -std::sin(theta));
+  BodySpec c;
+  c.shape = BodyShape::Box;
+  c.half_extents_m = Eigen::Vector3d::Constant(edge / 2);
+  c.rounding_m = 0.02 * edge;
+  c.mass_kg = 2500 * std::pow(edge, 3);
+  c.position_m = normal * (edge / 2);
+  // Face down on the slope: rotate the cube by -theta about y so its -z face lies on it.
+  c.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
+  c.material = m;
+  const BodyId b = w.add_body(c);
+  run_for(w, t_s);
+  const double travelled = (w.state(b).position_m - c.position_m).dot(down);
+  const double expected = 0.5 * kG * (std::sin(theta) - mu * std::cos(theta)) * t_s * t_s;
+  EXPECT_NEAR(travelled, expected, 0.02 * expected);  // 2 %: four contact points, one friction pyramid each
+  // It slides face down, it does not tip: the cube's bottom face normal stays on the slope
+  // normal within 1 degree. (It does yaw about that normal, ~8 degrees in 0.3 s: Bullet's
+  // one velocity-aligned friction direction per contact point gives the four corner
+  // contacts a net torque about the normal. A known artefact, recorded for the accuracy study.)
+  const Eigen::Vector3d bottom_axis = w.state(b).orientation * Eigen::Vector3d(0, 0, 1);
+  EXPECT_GT(bottom_axis.dot(normal), std::cos(1.0 * kPi / 180));
+}
+
+TEST(EffectSelection, NoRollingFrictionMeansNoRollingRows) {
+  for (double mu_r : {0.0, 0.01}) {
+    World w(test_settings(1e-3));
+    ContactMaterial m;
+    m.rolling_friction = mu_r;
+    w.add_wall_planes({Plane{{0, 0, 1}, 0.0}}, m);
+    BodySpec s = sphere_at({0, 0, kD});
+    s.material = m;
+    w.add_body(s);
+    run_for(w, 0.2);
+    const auto effects = w.active_effects();
+    const bool listed = std::find(effects.begin(), effects.end(), "rolling_friction") != effects.end();
+    EXPECT_GT(w.solver_counters().contact_rows, 0u);
+    if (mu_r == 0.0) {
+      EXPECT_EQ(w.solver_counters().rolling_friction_rows, 0u);
+      EXPECT_FALSE(listed);
+    } else {
+      EXPECT_GT(w.solver_counters().rolling_friction_rows, 0u);
+      EXPECT_TRUE(listed);
+    }
+  }
+}
+
+TEST(EffectSelection, SoftContactOnlyWhenNamed) {
+  World w(test_settings(1e-3));
+  w.add_body(sphere_at({0, 0, 0}));
+  auto effects = w.active_effects();
+  EXPECT_EQ(std::count(effects.begin(), effects.end(), "soft_contact"), 0);
+  BodySpec soft = sphere_at({0, 0, 2 * kD});
+  soft.material.stiffness_n_per_m = 1e4;
+  soft.material.damping_n_s_per_m = 1.0;
+  w.add_body(soft);
+  effects = w.active_effects();
+  EXPECT_EQ(std::count(effects.begin(), effects.end(), "soft_contact"), 1);
+}
+
+TEST(Sleeping, RestingBodiesFallAsleepAndStayPut) {
+  WorldSettings s = test_settings(1e-3);
+  s.sleeping = true;
+  s.sleep_linear_m_per_s = 3 * kD;
+  s.sleep_time_s = 0.1;
+  World w(s);
+  w.add_wall_planes({Plane{{0, 0, 1}, 0.0}}, ContactMaterial{});
+  const BodyId b = w.add_body(sphere_at({0, 0, kD}));
+  run_for(w, 1.0);
+  EXPECT_TRUE(w.all_asleep());
+  EXPECT_EQ(w.kinetic_energy_j(), 0.0);
+  EXPECT_NEAR(w.state(b).position_m.z(), kD / 2, 0.01 * kD);
+}
+
+TEST(KineticEnergy, TranslationAndRotation) {
+  WorldSettings s = test_settings(1e-3);
+  s.gravity_m_per_s2 = 0;
+  World w(s);
+  BodySpec b = sphere_at({0, 0, 0});
+  b.velocity_m_per_s = {0.2, 0, 0};
+  b.angular_velocity_rad_per_s = {0, 0, 10};
+  w.add_body(b);
+  const double inertia = 0.4 * b.mass_kg * std::pow(kD / 2, 2);
+  const double expected = 0.5 * b.mass_kg * 0.04 + 0.5 * inertia * 100;
+  EXPECT_NEAR(w.kinetic_energy_j(), expected, 1e-5 * expected);  // float Bullet: 1e-5 relative
+}
+
+TEST(Precision, ThisBinaryIsFloat) { EXPECT_STREQ(World::bullet_precision(), "float"); }
+
+}  // namespace
+}  // namespace packsim
