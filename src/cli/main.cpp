@@ -1,1 +1,104 @@
-int main() { return 0; }  // placeholder, replaced by the real CLI
+// packsim command line: arguments -> library calls, nothing else.
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "run/run_command.h"
+#include "scenario/scenario_reader.h"
+#include "sim/world.h"
+
+namespace {
+
+// Set by SIGINT/SIGTERM; the run loop polls it and ends with a consistent dump.
+std::atomic<bool> g_interrupted{false};
+
+void on_signal(int) { g_interrupted.store(true); }
+
+void install_signal_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// Float and double Bullet cannot share a binary: a scenario asking for the other precision
+// is handed, with the same arguments, to the sibling program built against it.
+[[noreturn]] void hand_to_sibling(const char* precision, char** argv) {
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string name = std::string(precision) == "double" ? "packsim-double" : "packsim";
+  const std::string sibling = (std::filesystem::path(self).parent_path() / name).string();
+  execv(sibling.c_str(), argv);
+  std::fprintf(stderr, "packsim: error: solver.precision = \"%s\" needs %s next to this program: %s\n", precision,
+               sibling.c_str(), std::strerror(errno));
+  std::exit(packsim::kExitInternal);
+}
+
+std::vector<packsim::Override> parse_overrides(const std::vector<std::string>& sets) {
+  std::vector<packsim::Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(packsim::parse_override(s));
+  return overrides;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"packsim: drop spheres and dice into containers with Bullet, and see whether they crystallise.\n"
+               "Scenario keys and units: scenarios/README.md."};
+  app.set_version_flag("--version", std::string("packsim ") + PACKSIM_VERSION + " (Bullet " +
+                                        std::to_string(packsim::World::bullet_version()) + ", " +
+                                        packsim::World::bullet_precision() + ")");
+  app.require_subcommand(1);
+
+  packsim::RunOptions run_options;
+  std::vector<std::string> sets;
+  CLI::App* run = app.add_subcommand("run", "Run a scenario and write its run directory.");
+  run->add_option("scenario", run_options.scenario_path, "Scenario file (TOML)")->required();
+  run->add_option("--out,-o", run_options.out,
+                  "Run directory (default: runs/<scenario name>, or .2, .3, ... when taken)");
+  run->add_option("--set", sets, "Override a scenario key: --set feed.batch=5 (repeatable)");
+  run->add_flag("--force", run_options.force, "Replace an existing run directory written by packsim");
+
+  std::string validate_path;
+  std::vector<std::string> validate_sets;
+  CLI::App* validate = app.add_subcommand("validate", "Check a scenario file without running it.");
+  validate->add_option("scenario", validate_path, "Scenario file (TOML)")->required();
+  validate->add_option("--set", validate_sets, "Override a scenario key, as for run");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? packsim::kExitOk : packsim::kExitBadInput;
+  }
+
+  try {
+    if (run->parsed()) {
+      run_options.overrides = parse_overrides(sets);
+      packsim::ScenarioSpec spec = packsim::read_scenario(run_options.scenario_path, run_options.overrides);
+      const char* wanted = packsim::to_string(spec.solver.precision);
+      if (std::string(wanted) != packsim::World::bullet_precision()) hand_to_sibling(wanted, argv);
+      install_signal_handlers();
+      return packsim::run_command(run_options, std::move(spec), g_interrupted);
+    }
+    if (validate->parsed()) {
+      return packsim::validate_command(packsim::read_scenario(validate_path, parse_overrides(validate_sets)));
+    }
+  } catch (const packsim::InputError& e) {
+    std::cerr << e.diagnostics.render();
+    return packsim::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "packsim: error: " << e.what() << "\n";
+    return packsim::kExitInternal;
+  }
+  return packsim::kExitInternal;
+}

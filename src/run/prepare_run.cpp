@@ -1,0 +1,90 @@
+#include "run/prepare_run.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "geometry/container_factory.h"
+#include "geometry/geometry_error.h"
+#include "scenario/validate.h"
+
+namespace packsim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+double bounding_radius_m(const ParticlesSpec& p) {
+  return p.shape == ParticleShape::Sphere ? 0.5 * p.diameter_m : 0.5 * std::sqrt(3.0) * p.edge_m;
+}
+
+// Defaults that scale with the particle size d (documented in scenarios/README.md).
+void resolve_defaults(ScenarioSpec& s, const Container& c) {
+  const double d = particle_size_m(s.particles);
+  if (!s.feed.height_m) s.feed.height_m = c.rim_height_m() - d;
+  if (!s.solver.sleep_linear_m_per_s) s.solver.sleep_linear_m_per_s = 3.0 * d;
+  if (!s.solver.sleep_angular_rad_per_s) s.solver.sleep_angular_rad_per_s = 6.0;
+  if (!s.stop.rest_speed_m_per_s) s.stop.rest_speed_m_per_s = 1.0 * d;
+  if (!s.stop.time_s) {
+    const int batches = (s.particles.count + s.feed.batch - 1) / s.feed.batch;
+    s.stop.time_s = (batches - 1) * s.feed.interval_s + 30.0;
+  }
+}
+
+void check_feed_fits(const ScenarioSpec& s, const Container& c, Diagnostics& diag) {
+  const double br = bounding_radius_m(s.particles);
+  const double clearance = br + s.feed.clearance_m;
+  const double z = s.feed.height_m.value();
+  const std::string size_key = s.particles.shape == ParticleShape::Sphere ? "particles.diameter" : "particles.edge";
+  if (z > c.rim_height_m() - br) {
+    diag.error(location_of(s, "feed.height"), "feed.height",
+               "feed.height must be <= " + fmt(c.rim_height_m() - br) +
+                   " m (the rim height minus one particle's bounding radius) (got " + fmt(z) + ")");
+    return;
+  }
+  const double area = c.feed_area_m2(z, clearance);
+  if (area <= 0.0) {
+    diag.error(location_of(s, size_key), size_key,
+               "a particle of size " + fmt(particle_size_m(s.particles)) +
+                   " m does not fit into the container at the feed height " + fmt(z) + " m");
+    return;
+  }
+  const double needed = s.feed.batch * kPi * std::pow(br + 0.5 * s.feed.clearance_m, 2);
+  if (needed > kMaxFeedCoverage * area) {
+    diag.error(location_of(s, "feed.batch"), "feed.batch",
+               "feed.batch = " + std::to_string(s.feed.batch) + " particles cover " + fmt(needed) +
+                   " m^2, more than " + fmt(kMaxFeedCoverage) + " of the feed cross-section (" +
+                   fmt(area) + " m^2 at height " + fmt(z) +
+                   " m); use a smaller batch or a larger container");
+  }
+}
+
+}  // namespace
+
+PreparedRun prepare_run(ScenarioSpec spec) {
+  Diagnostics diag;
+  validate(spec, diag);
+  if (!diag.empty()) throw InputError{diag};
+
+  const std::string dir = std::filesystem::path(spec.source_file).parent_path().string();
+  std::optional<Container> container;
+  try {
+    container = build_container(spec.container, dir);
+  } catch (const GeometryError& e) {
+    diag.error(location_of(spec, e.key), e.key, e.what());
+    throw InputError{diag};
+  }
+  resolve_defaults(spec, *container);
+  check_feed_fits(spec, *container, diag);
+  if (!diag.empty()) throw InputError{diag};
+  return PreparedRun{std::move(spec), std::move(*container)};
+}
+
+}  // namespace packsim

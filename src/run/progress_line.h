@@ -1,0 +1,23 @@
+// A one-line progress report on a terminal (stderr), rewritten in place at most four times a
+// second; silent when stderr is not a terminal, so logs and CI output stay clean.
+#pragma once
+
+#include <chrono>
+
+#include "run/run_driver.h"
+
+namespace packsim {
+
+class ProgressLine : public RunObserver {
+ public:
+  ProgressLine();  // enabled when stderr is a terminal
+  void on_progress(const RunProgress& p) override;
+  void finish();  // ends the line
+
+ private:
+  bool enabled_;
+  bool printed_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace packsim

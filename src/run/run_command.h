@@ -1,0 +1,33 @@
+// The `run` and `validate` commands as library calls (the CLI only parses arguments).
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario_reader.h"
+
+namespace packsim {
+
+// Exit statuses shared by every command.
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+struct RunOptions {
+  std::string scenario_path;
+  std::optional<std::string> out;
+  std::vector<Override> overrides;
+  bool force = false;
+};
+
+// Runs a scenario (already read into `spec`) into its run directory; prints the closing
+// report on stdout. Bad input: the diagnostics on stderr, exit 2, nothing written.
+int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<bool>& interrupt);
+
+// Checks a scenario without running it; prints what would run.
+int validate_command(ScenarioSpec spec);
+
+}  // namespace packsim

@@ -1,0 +1,52 @@
+#include "run/run_directory.h"
+
+#include <filesystem>
+
+#include "scenario/diagnostics.h"
+
+namespace fs = std::filesystem;
+
+namespace packsim {
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& message) {
+  Diagnostics d;
+  d.error(SourceLoc{"--out", 0, 0, ""}, "--out", message);
+  throw InputError{d};
+}
+
+}  // namespace
+
+bool is_packsim_run_directory(const std::string& dir) {
+  return fs::exists(fs::path(dir) / "summary.json") || fs::exists(fs::path(dir) / "scenario.resolved.toml");
+}
+
+std::string choose_run_directory(const std::optional<std::string>& out, const std::string& scenario_path,
+                                 bool force) {
+  if (out) {
+    const fs::path p(*out);
+    if (!fs::exists(p)) return *out;
+    if (!fs::is_directory(p)) refuse("'" + *out + "' exists and is not a directory");
+    const bool empty = fs::is_empty(p);
+    if (!force && !empty) refuse("output directory '" + *out + "' exists; use --force to replace it");
+    if (force && !empty && !is_packsim_run_directory(*out)) {
+      refuse("output directory '" + *out + "' exists and does not look like a packsim run " +
+             "(no summary.json); refusing to delete it even with --force");
+    }
+    return *out;
+  }
+  const std::string base = (fs::path("runs") / fs::path(scenario_path).stem()).string();
+  if (!fs::exists(base)) return base;
+  for (int n = 2;; ++n) {
+    const std::string candidate = base + "." + std::to_string(n);
+    if (!fs::exists(candidate)) return candidate;
+  }
+}
+
+void create_run_directory(const std::string& dir, bool force) {
+  if (force && fs::exists(dir)) fs::remove_all(dir);
+  fs::create_directories(dir);
+}
+
+}  // namespace packsim

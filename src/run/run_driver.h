@@ -1,0 +1,69 @@
+// run_simulation: the time loop of one run. Feeds batches at their times, steps the World,
+// samples the time series and trajectory frames, and stops when everything is fed and at
+// rest (or at the time limit, or on interrupt). While every body sleeps and nothing in the
+// scene depends on time, it jumps straight to the next event instead of stepping idle time.
+// It writes no files: a RunObserver receives samples and frames.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "io/snapshot.h"
+#include "run/prepare_run.h"
+#include "sim/world.h"
+
+namespace packsim {
+
+struct TimeseriesRow {
+  double t_s = 0;
+  int particles = 0;
+  double kinetic_energy_j = 0;
+  double max_speed_m_per_s = 0;
+  double eg = 0;  // sum of z_i / d (paper Eq. 6), z from the container's lowest point
+  int awake = 0;
+  std::int64_t steps = 0;
+};
+
+struct RunProgress {
+  double t_s = 0, t_end_s = 0;
+  int fed = 0, total = 0, awake = 0;
+  std::int64_t steps = 0;
+  double skipped_s = 0;
+};
+
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void on_sample(const TimeseriesRow&) {}
+  virtual void on_frame(const Snapshot&) {}
+  virtual void on_progress(const RunProgress&) {}
+};
+
+enum class RunStatus { Settled, TimeReached, TimeLimit, Interrupted, ContainerFull };
+const char* to_string(RunStatus s);
+
+struct RunResult {
+  RunStatus status = RunStatus::Settled;
+  double simulated_s = 0;
+  double skipped_s = 0;  // simulated time jumped over while everything slept
+  std::int64_t steps = 0;
+  int particles = 0;
+  int batches = 0;
+  Snapshot final_snapshot;
+  std::vector<std::string> effects;
+  SolverCounters solver;
+};
+
+// WorldSettings for a prepared scenario: the length unit is the particle size and the
+// mass unit the mass of one particle of the first material.
+WorldSettings world_settings(const ScenarioSpec& spec);
+
+RunResult run_simulation(const PreparedRun& run, RunObserver& observer,
+                         const std::atomic<bool>* interrupt = nullptr);
+
+// The current state of every body as a Snapshot.
+Snapshot take_snapshot(const World& world, const Container& container, std::int64_t step, double t_s);
+
+}  // namespace packsim

@@ -1,0 +1,47 @@
+// RunWriter: the files of a run directory. The time series and the trajectory are appended
+// (and flushed) as the run goes, so an interrupted run leaves complete rows and frames;
+// packing.dump and summary.json are written atomically at the end.
+#pragma once
+
+#include <fstream>
+#include <string>
+
+#include "run/run_driver.h"
+
+namespace packsim {
+
+struct RunInfo {
+  std::string resolved_toml;  // scenario.resolved.toml content
+  double wall_seconds = 0;
+  int exit_status = 0;
+};
+
+class RunWriter : public RunObserver {
+ public:
+  // Writes scenario.resolved.toml and opens timeseries.csv (and trajectory.dump).
+  RunWriter(std::string dir, const ScenarioSpec& spec, const std::string& resolved_toml);
+  void on_sample(const TimeseriesRow& row) override;
+  void on_frame(const Snapshot& snapshot) override;
+  // packing.dump (final frame) and summary.json.
+  void finish(const RunResult& result, const RunInfo& info);
+
+ private:
+  std::string dir_;
+  const ScenarioSpec& spec_;
+  std::ofstream timeseries_;
+  std::ofstream trajectory_;
+};
+
+// Several observers as one.
+class ObserverList : public RunObserver {
+ public:
+  void add(RunObserver* o) { observers_.push_back(o); }
+  void on_sample(const TimeseriesRow& r) override { for (auto* o : observers_) o->on_sample(r); }
+  void on_frame(const Snapshot& s) override { for (auto* o : observers_) o->on_frame(s); }
+  void on_progress(const RunProgress& p) override { for (auto* o : observers_) o->on_progress(p); }
+
+ private:
+  std::vector<RunObserver*> observers_;
+};
+
+}  // namespace packsim
