@@ -6,6 +6,20 @@ double particle_size_m(const ParticlesSpec& p) {
   return p.shape == ParticleShape::Sphere ? p.diameter_m : p.edge_m;
 }
 
+// Speeds scale with the particle so the same scenario works at any size (scenarios/README.md).
+double default_sleep_linear_m_per_s(const ParticlesSpec& p) { return 3.0 * particle_size_m(p); }
+double default_rest_speed_m_per_s(const ParticlesSpec& p) { return 1.0 * particle_size_m(p); }
+
+double sleep_linear_m_per_s(const ScenarioSpec& s) {
+  return s.solver.sleep_linear_m_per_s.value_or(default_sleep_linear_m_per_s(s.particles));
+}
+double sleep_angular_rad_per_s(const ScenarioSpec& s) {
+  return s.solver.sleep_angular_rad_per_s.value_or(kDefaultSleepAngularRadPerS);
+}
+double rest_speed_m_per_s(const ScenarioSpec& s) {
+  return s.stop.rest_speed_m_per_s.value_or(default_rest_speed_m_per_s(s.particles));
+}
+
 const char* to_string(ContainerKind k) {
   switch (k) {
     case ContainerKind::Tetra1: return "tetra1";

@@ -115,6 +115,18 @@ struct ScenarioSpec {
 // (E_g = sum z/d, overlaps as fractions of d) and the internal length unit use it.
 double particle_size_m(const ParticlesSpec& p);
 
+// Optional values that were not given resolve to defaults that scale with the particle
+// size (scenarios/README.md, "Defaults that depend on the particle size"). These return
+// the given value, else the default, so every caller resolves them the same way.
+double sleep_linear_m_per_s(const ScenarioSpec& s);    // default: 3 particle sizes per second
+double sleep_angular_rad_per_s(const ScenarioSpec& s);  // default: kDefaultSleepAngularRadPerS
+double rest_speed_m_per_s(const ScenarioSpec& s);      // default: 1 particle size per second
+
+// The defaults themselves, for the writer and the docs.
+double default_sleep_linear_m_per_s(const ParticlesSpec& p);
+double default_rest_speed_m_per_s(const ParticlesSpec& p);
+inline constexpr double kDefaultSleepAngularRadPerS = 6.0;
+
 const char* to_string(ContainerKind k);
 const char* to_string(ParticleShape s);
 const char* to_string(Precision p);
