@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "geometry/triangle_mesh.h"
+
 namespace packsim {
 
 struct HullFace {
@@ -18,5 +20,15 @@ struct HullFace {
 // Throws GeometryError(key "container.vertices") when the points do not span a volume
 // (fewer than 4 points, all coplanar, or a relative thickness below 1e-9).
 std::vector<HullFace> convex_hull_faces(const std::vector<Eigen::Vector3d>& points);
+
+// Indices of the hull's corners: points on three or more faces (so not the points inside a
+// face or an edge), keeping only the first of coincident copies.
+std::vector<int> hull_corner_indices(const std::vector<Eigen::Vector3d>& points,
+                                     const std::vector<HullFace>& faces);
+
+// The hull as a closed mesh of outward-facing triangles (each face fanned over its corners,
+// counter-clockwise seen from outside). Vertices are the input points, unused ones included,
+// so indices match `points`. Throws like convex_hull_faces.
+TriangleMesh convex_hull_mesh(const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace packsim

@@ -1,5 +1,6 @@
 // The five inverted tetrahedra of the paper's Table 1 and the trirectangular corner.
 // Apex M at the origin; A, B, C exactly as Table 1 gives them for edge a; ABC horizontal.
+// The FCC lattice orientation each one imposes: geometry/crystal_orientation.h.
 #pragma once
 
 #include <array>
@@ -17,7 +18,7 @@ struct Tetrahedron {
   std::array<FaceType, 3> face_types;
 };
 
-// number: 1..5 (No. 1 is the half-square pyramid, HSP).
+// number: 1..5 (No. 1 is the half-square pyramid, HSP); std::invalid_argument otherwise.
 Tetrahedron table1_tetrahedron(int number, double a_m);
 
 // Three mutually perpendicular walls meeting at M with the body diagonal vertical; A, B, C at
