@@ -8,6 +8,9 @@ namespace packsim {
 
 std::string Diagnostic::text() const {
   if (names_key || key.empty()) return message;
+  // Tolerate a message that already starts with its key ("feed.height must be ..."),
+  // so it is not printed twice.
+  if (message.compare(0, key.size() + 1, key + " ") == 0) return message;
   return key + " " + message;
 }
 

@@ -21,6 +21,7 @@ struct Diagnostic {
   bool names_key = false;
 
   // The error text without location: "particles.diameter must be > 0 m (got -0.005)".
+  // A message that already starts with "KEY " is used as it is.
   std::string text() const;
 };
 

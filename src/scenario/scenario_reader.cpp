@@ -69,7 +69,8 @@ std::string describe(const toml::node& n) {
   return os.str();
 }
 
-// Why a node is not a finite number: "", or e.g. `string "a"` / `nan`.
+// The node's value when it is a finite number (an integer counts); else nullopt, and
+// `problem` says what it holds instead (`string "a"`, `nan`).
 std::optional<double> finite_number(const toml::node& n, std::string& problem) {
   if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
   if (const auto* f = n.as_floating_point()) {

@@ -142,7 +142,7 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
 template <class V, class S>
 void visit_stop(V& v, S& s, const ParticlesSpec& particles) {
   v.choice("when", s.when, kStopWhens, Key{});
-  v.optional_number("time", s.time_s, Key::in("s").unset_means("no time limit"));
+  v.optional_number("time", s.time_s, Key::in("s").unset_means("30 s after the last batch is released"));
   v.optional_number("rest_speed", s.rest_speed_m_per_s,
                     Key::in("m/s").unset_means(default_rest_speed_m_per_s(particles),
                                                "1 particle size per second"));

@@ -116,7 +116,7 @@ struct ScenarioSpec {
 double particle_size_m(const ParticlesSpec& p);
 
 // Optional values that were not given resolve to defaults that scale with the particle
-// size (scenarios/README.md, "Defaults that depend on the particle size"). These return
+// size (scenarios/README.md, "Defaults computed from other values"). These return
 // the given value, else the default, so every caller resolves them the same way.
 double sleep_linear_m_per_s(const ScenarioSpec& s);    // default: 3 particle sizes per second
 double sleep_angular_rad_per_s(const ScenarioSpec& s);  // default: kDefaultSleepAngularRadPerS

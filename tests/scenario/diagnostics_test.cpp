@@ -43,6 +43,14 @@ TEST(Diagnostics, SentenceIsNotPrefixedByKey) {
             "   ^\n");
 }
 
+TEST(Diagnostics, MessageStartingWithItsKeyIsNotPrefixedTwice) {
+  Diagnostics d;
+  d.error(SourceLoc{}, "feed.height", "feed.height must be <= 0.1 m (got 0.2)");
+  d.error(SourceLoc{}, "feed.height", "feed.heightx is not this key");
+  EXPECT_EQ(d.errors()[0].text(), "feed.height must be <= 0.1 m (got 0.2)");
+  EXPECT_EQ(d.errors()[1].text(), "feed.height feed.heightx is not this key");
+}
+
 TEST(Diagnostics, CaretCopiesTabsAndCountsCodePoints) {
   Diagnostics d;
   // "\tµ = x": tab, a two-byte code point, then " = x"; column 6 is the 'x'.

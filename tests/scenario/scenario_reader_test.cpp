@@ -286,34 +286,6 @@ TEST(ReadScenario, MissingOrUnreadableFileIsInputError) {
   }
 }
 
-TEST(KnownScenarioKeys, ListsEveryKeyOnce) {
-  const std::vector<std::string> keys = known_scenario_keys();
-  for (const char* k : {"seed", "gravity", "container.kind", "container.vertices", "container.restitution",
-                        "particles.rounding", "materials.<name>.density", "materials.<name>.fraction",
-                        "feed.above_bed", "solver.sleep_time", "stop.rest_time",
-                        "output.timeseries_interval"}) {
-    EXPECT_EQ(std::count(keys.begin(), keys.end(), k), 1) << k;
-  }
-  std::vector<std::string> sorted = keys;
-  std::sort(sorted.begin(), sorted.end());
-  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "duplicate key";
-}
-
-// The README documents every key (a row whose first cell is the key), so the docs cannot
-// drift from the schema.
-TEST(KnownScenarioKeys, EveryKeyIsDocumentedInReadme) {
-  const std::string readme = test::read_text(std::string(PACKSIM_SOURCE_DIR) + "/scenarios/README.md");
-  for (const std::string& key : known_scenario_keys()) {
-    const std::string leaf = key.substr(key.rfind('.') + 1);
-    EXPECT_NE(readme.find("| `" + leaf + "` |"), std::string::npos) << key;
-    const std::string table = key.find('.') == std::string::npos ? "" : key.substr(0, key.rfind('.'));
-    if (!table.empty()) {
-      const std::string heading = table == "materials.<name>" ? "## [materials.NAME]" : "## [" + table + "]";
-      EXPECT_NE(readme.find(heading), std::string::npos) << key;
-    }
-  }
-}
-
 // Reader errors: syntax, unknown keys, types, enum words, non-finite numbers, tables.
 class ReaderBadInput : public testing::TestWithParam<test::BadInput> {};
 

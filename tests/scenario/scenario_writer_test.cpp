@@ -216,7 +216,7 @@ TEST(WriteResolvedToml, ResolvesSizeDefaultsAndCommentsGeometryOnes) {
   EXPECT_FALSE(t["materials"]["default"]["damping"]);
   EXPECT_NE(text.find("# height not set: the container's rim height - 1 particle size\n"), std::string::npos)
       << text;
-  EXPECT_NE(text.find("# time not set: no time limit\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("# time not set: 30 s after the last batch is released\n"), std::string::npos) << text;
   EXPECT_NE(text.find("# stiffness not set: rigid contacts"), std::string::npos) << text;
 }
 
