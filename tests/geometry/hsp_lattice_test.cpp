@@ -84,7 +84,7 @@ TEST_P(HspLattice, NodesAreExactlyTheLatticeSitesThatFit) {
   // spacing d/sqrt 2, each layer shifted (d/2, d/2)) over a box around the container; the
   // sites at >= d/2 from every wall and not above the top layer are exactly the nodes.
   const double d = GetParam();
-  const int layers = 12;
+  const int layers = 30;
   const Container c = hsp_for(d, layers);
   const auto nodes = hsp_fcc_nodes(d, layers);
   const Vector3d origin = nodes.front().position_m;
