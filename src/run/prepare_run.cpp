@@ -29,9 +29,9 @@ double bounding_radius_m(const ParticlesSpec& p) {
 void resolve_defaults(ScenarioSpec& s, const Container& c) {
   const double d = particle_size_m(s.particles);
   if (!s.feed.height_m) s.feed.height_m = c.rim_height_m() - d;
-  if (!s.solver.sleep_linear_m_per_s) s.solver.sleep_linear_m_per_s = 3.0 * d;
-  if (!s.solver.sleep_angular_rad_per_s) s.solver.sleep_angular_rad_per_s = 6.0;
-  if (!s.stop.rest_speed_m_per_s) s.stop.rest_speed_m_per_s = 1.0 * d;
+  s.solver.sleep_linear_m_per_s = sleep_linear_m_per_s(s);
+  s.solver.sleep_angular_rad_per_s = sleep_angular_rad_per_s(s);
+  s.stop.rest_speed_m_per_s = rest_speed_m_per_s(s);
   if (!s.stop.time_s) {
     const int batches = (s.particles.count + s.feed.batch - 1) / s.feed.batch;
     s.stop.time_s = (batches - 1) * s.feed.interval_s + 30.0;
@@ -51,9 +51,10 @@ void check_feed_fits(const ScenarioSpec& s, const Container& c, Diagnostics& dia
   }
   const double area = c.feed_area_m2(z, clearance);
   if (area <= 0.0) {
-    diag.error(location_of(s, size_key), size_key,
-               "a particle of size " + fmt(particle_size_m(s.particles)) +
-                   " m does not fit into the container at the feed height " + fmt(z) + " m");
+    diag.error_sentence(location_of(s, size_key), size_key,
+                        size_key + ": a particle of size " + fmt(particle_size_m(s.particles)) +
+                            " m does not fit into the container (rim at " + fmt(c.rim_height_m()) +
+                            " m, feed height " + fmt(z) + " m)");
     return;
   }
   const double needed = s.feed.batch * kPi * std::pow(br + 0.5 * s.feed.clearance_m, 2);
@@ -78,7 +79,7 @@ PreparedRun prepare_run(ScenarioSpec spec) {
   try {
     container = build_container(spec.container, dir);
   } catch (const GeometryError& e) {
-    diag.error(location_of(spec, e.key), e.key, e.what());
+    diag.error_sentence(location_of(spec, e.key), e.key, e.key + ": " + e.what());
     throw InputError{diag};
   }
   resolve_defaults(spec, *container);

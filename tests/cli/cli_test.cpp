@@ -1,0 +1,240 @@
+// The packsim program as a user meets it: commands, --set, bad input, run directories,
+// interrupts, precision hand-off.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "io/lammps_dump.h"
+#include "support/test_support.h"
+
+namespace packsim::test {
+namespace {
+
+const std::string kSmall =
+    "seed = 3\n"
+    "[container]\nkind = \"tetra1\"\nedge = 0.06\n"
+    "[particles]\ncount = 4\ndiameter = 0.005\n"
+    "[feed]\ninterval = 0.5\n";
+
+nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_text(path)); }
+
+TEST(Cli, HelpNamesEveryCommandAndOption) {
+  const CommandResult top = run_packsim("--help");
+  EXPECT_EQ(top.exit_status, 0);
+  EXPECT_NE(top.output.find("run"), std::string::npos);
+  EXPECT_NE(top.output.find("validate"), std::string::npos);
+  const CommandResult run = run_packsim("run --help");
+  EXPECT_EQ(run.exit_status, 0);
+  for (const char* option : {"--out", "--set", "--force"}) {
+    EXPECT_NE(run.output.find(option), std::string::npos) << option;
+  }
+}
+
+TEST(Cli, UnknownCommandIsBadInput) { EXPECT_EQ(run_packsim("frobnicate").exit_status, 2); }
+
+TEST(Cli, ValidateChecksWithoutWriting) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  const CommandResult r = run_packsim("validate " + dir.file("s.toml"));
+  EXPECT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_NE(r.output.find("ok"), std::string::npos);
+  EXPECT_FALSE(file_exists(dir.file("runs")));
+}
+
+TEST(Cli, RunWritesTheRunDirectory) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  const CommandResult r = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("out"));
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_NE(r.output.find("placed 4 of 4"), std::string::npos) << r.output;
+  for (const char* f : {"scenario.resolved.toml", "packing.dump", "timeseries.csv", "summary.json"}) {
+    EXPECT_TRUE(file_exists(dir.file(std::string("out/") + f))) << f;
+  }
+  const nlohmann::json s = read_json(dir.file("out/summary.json"));
+  for (const char* key : {"particles", "wall_seconds", "simulated_seconds", "steps", "skipped_seconds",
+                          "bullet_precision", "seed", "scenario", "version", "bullet_version", "settings",
+                          "status", "exit_status"}) {
+    EXPECT_TRUE(s.contains(key)) << key;
+  }
+  EXPECT_EQ(s["particles"], 4);
+  EXPECT_EQ(s["bullet_precision"], "float");
+  EXPECT_EQ(s["status"], "settled");
+  EXPECT_EQ(s["settings"]["particles"]["count"], 4);
+  std::ifstream dump(dir.file("out/packing.dump"));
+  const auto frames = read_lammps_dump(dump, "packing.dump");
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].snapshot.particles.size(), 4u);
+  // The header names exactly the columns other tools rely on.
+  EXPECT_NE(read_text(dir.file("out/packing.dump"))
+                .find("ITEM: ATOMS id type x y z quatw quati quatj quatk radius shapex shapey shapez\n"),
+            std::string::npos);
+}
+
+TEST(Cli, ResolvedScenarioReproducesTheRun) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  ASSERT_EQ(run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("a")).exit_status, 0);
+  ASSERT_EQ(run_packsim("run " + dir.file("a/scenario.resolved.toml") + " --out " + dir.file("b")).exit_status, 0);
+  EXPECT_EQ(read_text(dir.file("a/packing.dump")), read_text(dir.file("b/packing.dump")));
+}
+
+TEST(Cli, SetOverridesAnyKey) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  const CommandResult r = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("out") +
+                                      " --set feed.batch=2 --set seed=7 --set particles.count=6");
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const nlohmann::json s = read_json(dir.file("out/summary.json"));
+  EXPECT_EQ(s["seed"], 7);
+  EXPECT_EQ(s["particles"], 6);
+  EXPECT_EQ(s["batches"], 3);
+  EXPECT_EQ(s["settings"]["feed"]["batch"], 2);
+}
+
+TEST(Cli, ExistingOutputNeedsForceAndForceSparesForeignFolders) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  const std::string run = "run " + dir.file("s.toml") + " --out " + dir.file("out");
+  ASSERT_EQ(run_packsim(run).exit_status, 0);
+  const std::string before = read_text(dir.file("out/packing.dump"));
+  const CommandResult again = run_packsim(run);
+  EXPECT_EQ(again.exit_status, 2);
+  EXPECT_NE(again.output.find("--force"), std::string::npos) << again.output;
+  EXPECT_EQ(read_text(dir.file("out/packing.dump")), before);
+  EXPECT_EQ(run_packsim(run + " --force").exit_status, 0);
+
+  // A folder packsim did not write is never deleted.
+  std::filesystem::create_directory(dir.file("mine"));
+  write_text(dir.file("mine/thesis.tex"), "precious");
+  const CommandResult foreign = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("mine") + " --force");
+  EXPECT_EQ(foreign.exit_status, 2);
+  EXPECT_EQ(read_text(dir.file("mine/thesis.tex")), "precious");
+}
+
+TEST(Cli, DoublePrecisionIsHandedToTheDoubleBuild) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  const CommandResult r =
+      run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("out") + " --set solver.precision=double");
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_EQ(read_json(dir.file("out/summary.json"))["bullet_precision"], "double");
+}
+
+TEST(Cli, InterruptLeavesAConsistentDump) {
+  TempDir dir;
+  // Awake bodies and many of them: a run that lasts long enough to be interrupted.
+  write_text(dir.file("s.toml"), kSmall);
+  const std::string out = dir.file("out");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(PACKSIM_BIN, PACKSIM_BIN, "run", dir.file("s.toml").c_str(), "--out", out.c_str(), "--set",
+          "particles.count=200", "--set", "solver.sleeping=false", "--set", "feed.interval=0.05",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the run is under way (its time series has rows), then press Ctrl-C.
+  for (int i = 0; i < 200; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (file_exists(out + "/timeseries.csv") && read_text(out + "/timeseries.csv").size() > 400) break;
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const nlohmann::json s = read_json(out + "/summary.json");
+  EXPECT_EQ(s["status"], "interrupted");
+  std::ifstream dump(out + "/packing.dump");
+  const auto frames = read_lammps_dump(dump, "packing.dump");
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(int(frames[0].snapshot.particles.size()), s["particles"].get<int>());
+  EXPECT_LT(s["particles"].get<int>(), 200);
+  EXPECT_FALSE(file_exists(out + "/packing.dump.partial"));
+}
+
+// Bad input: one clear message with file:line:column and the key, exit 2, nothing written.
+struct BadInput {
+  std::string name;
+  std::string scenario;
+  std::string where;  // expected "file:line:col" suffix, or "" when there is no position
+  std::string key;
+  std::string says;
+};
+
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, ClearMessageExitTwoNothingWritten) {
+  const BadInput& c = GetParam();
+  TempDir dir;
+  write_text(dir.file("bad.toml"), c.scenario);
+  write_text(dir.file("garbage.stl"), "this is not a mesh\n\x01\x02\x03");
+  // An open tetrahedron: three of its four faces.
+  write_text(dir.file("open.stl"),
+             "solid open\n"
+             "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+             "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
+             "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
+             "endsolid open\n");
+  const CommandResult r = run_packsim("run " + dir.file("bad.toml") + " --out " + dir.file("out"));
+  EXPECT_EQ(r.exit_status, 2) << r.output;
+  if (!c.where.empty()) EXPECT_NE(r.output.find("bad.toml:" + c.where), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(c.key), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(c.says), std::string::npos) << r.output;
+  EXPECT_FALSE(file_exists(dir.file("out"))) << "a bad run must write nothing";
+}
+
+const std::string kBase = "[container]\nkind = \"tetra1\"\nedge = 0.06\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadInputTest,
+    ::testing::Values(
+        BadInput{"syntax", "seed = = 1\n", "1:", "", "error"},
+        BadInput{"unknown_key", kBase + "[feed]\nbach = 2\n", "5:1", "feed.bach", "feed.batch"},
+        BadInput{"wrong_type", kBase + "[feed]\nbatch = \"five\"\n", "5:9", "feed.batch", "integer"},
+        BadInput{"negative_size", kBase + "[particles]\ndiameter = -0.005\n", "5:12", "particles.diameter", "-0.005"},
+        BadInput{"zero_size", kBase + "[particles]\ndiameter = 0\n", "5:12", "particles.diameter", "> 0"},
+        BadInput{"particle_larger_than_container", "[container]\nedge = 0.01\n[particles]\ndiameter = 0.02\n",
+                 "4:12", "particles.diameter", "does not fit"},
+        BadInput{"batch_does_not_fit", kBase + "[feed]\nbatch = 500\n", "5:9", "feed.batch", "cross-section"},
+        BadInput{"mesh_missing", "[container]\nkind = \"mesh\"\nfile = \"nope.stl\"\n", "3:8", "container.file",
+                 "does not exist"},
+        BadInput{"mesh_unreadable", "[container]\nkind = \"mesh\"\nfile = \"garbage.stl\"\n", "3:8",
+                 "container.file", "garbage.stl"},
+        BadInput{"mesh_not_closed", "[container]\nkind = \"mesh\"\nfile = \"open.stl\"\n", "3:8", "container.file",
+                 "not closed"},
+        BadInput{"flat_hull", "[container]\nkind = \"hull\"\nvertices = [[0,0,0],[1,0,0],[0,1,0],[1,1,0]]\n", "3:12",
+                 "container.vertices", "volume"},
+        BadInput{"nan", kBase + "[feed]\ninterval = nan\n", "5:12", "feed.interval", "finite"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
+TEST(Cli, BadOverrideIsBadInput) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  const CommandResult r = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("out") + " --set feed.bach=3");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.output.find("--set feed.bach=3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("feed.batch"), std::string::npos) << r.output;
+  EXPECT_FALSE(file_exists(dir.file("out")));
+}
+
+TEST(Cli, MissingScenarioFileIsBadInput) {
+  TempDir dir;
+  const CommandResult r = run_packsim("run " + dir.file("absent.toml") + " --out " + dir.file("out"));
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.output.find("absent.toml"), std::string::npos);
+  EXPECT_FALSE(file_exists(dir.file("out")));
+}
+
+}  // namespace
+}  // namespace packsim::test
