@@ -238,3 +238,60 @@ TEST(Cli, MissingScenarioFileIsBadInput) {
 
 }  // namespace
 }  // namespace packsim::test
+
+namespace packsim::test {
+namespace {
+
+TEST(Cli, TrajectoryHasOneFramePerIntervalOfSimulatedTime) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall + "[output]\ntrajectory_interval = 0.5\n");
+  ASSERT_EQ(run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("out")).exit_status, 0);
+  const nlohmann::json s = read_json(dir.file("out/summary.json"));
+  std::ifstream in(dir.file("out/trajectory.dump"));
+  const auto frames = read_lammps_dump(in, "trajectory.dump");
+  const double t_end = s["simulated_seconds"].get<double>();
+  // Frames at t = 0, 0.5, 1.0, ... up to the end of the run.
+  EXPECT_EQ(int(frames.size()), int(std::floor(t_end / 0.5 + 1e-9)) + 1);
+  // Feeding is one sphere per 0.5 s: frame k shows k + 1 spheres until all 4 are in.
+  for (size_t k = 0; k < frames.size(); ++k) {
+    EXPECT_EQ(frames[k].snapshot.particles.size(), std::min<size_t>(k + 1, 4)) << "frame " << k;
+  }
+}
+
+TEST(Cli, MixedMaterialsAreDrawnByFraction) {
+  TempDir dir;
+  write_text(dir.file("s.toml"),
+             "seed = 5\n[container]\nkind = \"box\"\nsize = [0.05, 0.05, 0.05]\n"
+             "[particles]\ncount = 40\ndiameter = 0.005\n[feed]\nbatch = 10\ninterval = 0.2\n"
+             "[materials.glass]\nfraction = 3\n[materials.steel]\ndensity = 7800\nfriction = 0.1\nfraction = 1\n");
+  ASSERT_EQ(run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("out")).exit_status, 0);
+  std::ifstream in(dir.file("out/packing.dump"));
+  const auto frames = read_lammps_dump(in, "packing.dump");
+  int glass = 0, steel = 0;
+  for (const auto& p : frames[0].snapshot.particles) (p.type == 1 ? glass : steel) += 1;
+  EXPECT_EQ(glass + steel, 40);
+  // Binomial(40, 3/4): mean 30, sd 2.7; 4 sd either way.
+  EXPECT_GT(glass, 19);
+  EXPECT_LT(glass, 40);
+  EXPECT_GT(steel, 0);
+  const nlohmann::json s = read_json(dir.file("out/summary.json"));
+  EXPECT_EQ(s["types"][0]["material"], "glass");
+  EXPECT_EQ(s["types"][1]["material"], "steel");
+}
+
+TEST(Cli, MeshContainerHoldsSpheresLikeTheConvexOne) {
+  TempDir dir;
+  // assets/hsp.stl is Table 1 No. 1 with a = 0.15 m.
+  write_text(dir.file("s.toml"), "[container]\nkind = \"mesh\"\nfile = \"" + std::string(PACKSIM_SOURCE_DIR) +
+                                     "/assets/hsp.stl\"\n[particles]\ncount = 1\ndiameter = 0.005\n");
+  ASSERT_EQ(run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("out")).exit_status, 0);
+  std::ifstream in(dir.file("out/packing.dump"));
+  const auto p = read_lammps_dump(in, "packing.dump")[0].snapshot.particles.at(0).position_m;
+  // The apex node of paper Appendix 3: touching all three walls at ((R/sqrt2, -R/sqrt2, (1+sqrt3)R).
+  const double r = 0.0025;
+  const Eigen::Vector3d apex(r / std::sqrt(2.0), -r / std::sqrt(2.0), (1 + std::sqrt(3.0)) * r);
+  EXPECT_LT((p - apex).norm(), 0.05 * 2 * r);
+}
+
+}  // namespace
+}  // namespace packsim::test
