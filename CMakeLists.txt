@@ -19,17 +19,23 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nanoflann REQUIRED)
+# Voro++ ships neither a CMake nor a pkg-config file.
+find_path(VORO_INCLUDE_DIR voro++.hh PATH_SUFFIXES voro++ REQUIRED)
+find_library(VORO_LIBRARY voro++ REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # packsim_core: everything that does not touch Bullet, compiled once.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
-  src/scenario/*.cpp src/geometry/*.cpp src/io/*.cpp src/feeders/*.cpp src/run/*.cpp)
+  src/scenario/*.cpp src/geometry/*.cpp src/io/*.cpp src/feeders/*.cpp src/run/*.cpp src/analysis/*.cpp)
 add_library(packsim_core STATIC ${CORE_SOURCES})
 target_include_directories(packsim_core PUBLIC src)
 target_compile_definitions(packsim_core PUBLIC PACKSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(packsim_core PUBLIC Eigen3::Eigen assimp::assimp tomlplusplus::tomlplusplus
-                                          nlohmann_json::nlohmann_json Threads::Threads)
+                                          nlohmann_json::nlohmann_json Threads::Threads nanoflann::nanoflann
+                                          ${VORO_LIBRARY})
+target_include_directories(packsim_core PRIVATE ${VORO_INCLUDE_DIR})
 
 # packsim_sim_<precision>: the only Bullet user (src/sim), compiled once per Bullet precision.
 # Float and double Bullet export the same symbols, so they cannot share one binary: the

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev libassimp-dev libtomlplusplus-dev libcli11-dev
-  nlohmann-json3-dev libgtest-dev
+  nlohmann-json3-dev libgtest-dev libnanoflann-dev voro++-dev
 )
 missing=()
 for p in "${packages[@]}"; do
