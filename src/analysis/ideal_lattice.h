@@ -16,8 +16,12 @@
 namespace packsim {
 
 struct IdealLattice {
-  std::vector<Eigen::Vector3d> nodes_m;  // sorted by height, then x, then y
-  std::vector<int> layer;                // 1-based horizontal layer of each node
+  std::vector<Eigen::Vector3d> nodes_m;  // sorted by layer, then x, then y
+  // 1-based horizontal layer of each node: nodes within 1e-6 spacing of one height. In tetra1,
+  // tetra2, tetra4 and the corner these are lattice planes ({100}, {111}, {110}, {111}) of
+  // 1, 3, 6, 10, ... nodes. In tetra3 and tetra5 the vertical is no lattice direction: a
+  // "layer" is one horizontal row of nodes (1 to a few), so complete_layers counts rows.
+  std::vector<int> layer;
   std::vector<int> layer_size;           // nodes per layer; layer_size[0] is layer 1
   // For each node, the nearest-neighbour nodes above it (higher z, distance = spacing):
   // a particle on one of them covers this node.
@@ -25,18 +29,25 @@ struct IdealLattice {
   double spacing_m = 0;  // nearest-neighbour distance (d for FCC, edge for simple cubic)
 };
 
-// Nodes up to centre height z_max_m. Empty optional for containers with no known lattice
-// (box, cylinder, hull, mesh), or shapes that do not match (cubes in a tetrahedron).
+// Nodes up to centre height z_max_m (plus 1e-9 size), at >= size/2 (less 1e-9 size) from
+// each wall. The walls are planes through the apex, extended above the rim: the rim does not
+// cut the node set, z_max does. Spheres in tetra1..5: FCC with nearest-neighbour distance
+// size, oriented by fcc_lattice_rotation, first node at size/2 from the three walls (tetra1
+// gives hsp_fcc_nodes). Cubes in the corner: simple cubic with spacing size along the wall
+// normals, first node the cube seated in the corner. Empty optional for containers with no
+// known lattice (box, cylinder, hull, mesh), or shapes that do not match (cubes in a
+// tetrahedron, spheres in the corner). No nodes when z_max is below the first node. Throws
+// std::invalid_argument for size <= 0 or a z_max that is not finite. ~1 us per node.
 std::optional<IdealLattice> ideal_lattice(const ContainerSpec& container, ParticleShape shape,
                                           double size_m, double z_max_m);
 
 struct LatticeFit {
   std::vector<int> nearest_node;      // per particle
   std::vector<double> node_distance_d;  // per particle, distance to nearest node / spacing
-  double fraction_within_0_05d = 0;
+  double fraction_within_0_05d = 0;  // of all particles, distance <= 0.05 spacing
   double fraction_within_0_15d = 0;
   int complete_layers = 0;   // consecutive full layers from layer 1
-  int top_layer = 0;         // highest layer holding a particle
+  int top_layer = 0;         // highest layer holding a particle (an occupied node)
   // Empty nodes covered by an occupied node above them (buried: no later particle can
   // reach them): the paper's point defects.
   std::vector<int> vacant_nodes;
@@ -44,7 +55,10 @@ struct LatticeFit {
   double defect_percent = 0;  // vacancies / N x 100 (paper Appendix 4)
 };
 
-// A particle occupies its nearest node when closer than `occupy_tolerance_d` spacings.
+// A particle occupies its nearest node when within `occupy_tolerance_d` spacings; two
+// particles on one node occupy it once. top_layer is the highest layer of an occupied node;
+// vacancies are empty nodes in layers below it with an occupied node in `above`. With no
+// particles or no nodes: nearest_node -1, node_distance_d infinite, all counts 0.
 LatticeFit fit_lattice(const std::vector<Eigen::Vector3d>& positions_m, const IdealLattice& lattice,
                        double occupy_tolerance_d = 0.15);
 
