@@ -75,7 +75,7 @@ CubaticOrder cubatic_order(const std::vector<Eigen::Quaterniond>& orientations,
 // (1/42) sum_a sum_b (35 c^4 - 30 c^2 + 3), c = u_ia . u_jb. 1 for a pair related by a cubic
 // symmetry, 0 on average for random pairs, >= -2/3. A cube with no neighbour gets 0 (not
 // NaN: the value goes into dump columns, and the dump reader rejects NaN). Neighbours from
-// NeighborIndex (a nanoflann k-d tree), O(N log N).
+// a nanoflann k-d tree, O(N log N).
 std::vector<double> local_cubatic_order(const std::vector<Eigen::Vector3d>& centres_m,
                                         const std::vector<Eigen::Quaterniond>& orientations,
                                         double cutoff_m);
