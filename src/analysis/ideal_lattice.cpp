@@ -27,8 +27,9 @@ using Eigen::Vector3i;
 // Nodes touching a wall sit at exactly half a spacing from it; round-off in the rotation
 // and the anchor moves them by ~1e-15 spacing, so they are kept with this slack (in sizes).
 constexpr double kWallSlack = 1e-9;
-// Heights closer than this (in spacings) are one horizontal layer; lattice layers are at
-// least ~0.1 spacing apart where they exist, round-off is ~1e-15.
+// Heights closer than this (in spacings) are one horizontal layer. Round-off is ~1e-15;
+// distinct heights are >= 0.5 spacing apart in the planar cases and, for the rows of tetra3
+// and tetra5, still ~5e-4 spacing apart at 1e6 nodes.
 constexpr double kLayerTolerance = 1e-6;
 
 // A lattice as integer coordinates: site(q) = anchor + basis * q for q in Z^3, keeping only

@@ -20,7 +20,8 @@ struct IdealLattice {
   // 1-based horizontal layer of each node: nodes within 1e-6 spacing of one height. In tetra1,
   // tetra2, tetra4 and the corner these are lattice planes ({100}, {111}, {110}, {111}) of
   // 1, 3, 6, 10, ... nodes. In tetra3 and tetra5 the vertical is no lattice direction: a
-  // "layer" is one horizontal row of nodes (1 to a few), so complete_layers counts rows.
+  // "layer" is one horizontal row of nodes, so complete_layers counts rows there, and a
+  // covering node can be as little as 0.42 d (tetra3) or 0.26 d (tetra5) higher.
   std::vector<int> layer;
   std::vector<int> layer_size;           // nodes per layer; layer_size[0] is layer 1
   // For each node, the nearest-neighbour nodes above it (higher z, distance = spacing):
