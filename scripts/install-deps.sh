@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev libassimp-dev libtomlplusplus-dev libcli11-dev
   nlohmann-json3-dev libgtest-dev libnanoflann-dev voro++-dev
+  libbenchmark-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -75,6 +75,19 @@ int main(int argc, char** argv) {
   validate->add_option("scenario", validate_path, "Scenario file (TOML)")->required();
   validate->add_option("--set", validate_sets, "Override a scenario key, as for run");
 
+  packsim::AnalyzeOptions analyze_options;
+  std::string analyze_scenario;
+  std::vector<std::string> analyze_sets;
+  CLI::App* analyze = app.add_subcommand(
+      "analyze", "Structure analysis of a packing (a-CNA, lattice defects, packing efficiency, Voronoi, E_g).");
+  analyze->add_option("packing", analyze_options.dump_path, "LAMMPS dump (its last frame is analysed)")->required();
+  analyze->add_option("--scenario", analyze_scenario, "The scenario that made it (container and particles)")
+      ->required();
+  analyze->add_option("--set", analyze_sets, "Override a scenario key, as for run");
+  analyze->add_option("--json", analyze_options.json_out, "Also write the analysis object to this file");
+  analyze->add_option("--dump", analyze_options.dump_out, "Write the frame with per-particle labels for OVITO");
+  analyze->add_flag("--force", analyze_options.force, "Replace existing --json / --dump files");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -89,6 +102,10 @@ int main(int argc, char** argv) {
       if (std::string(wanted) != packsim::World::bullet_precision()) hand_to_sibling(wanted, argv);
       install_signal_handlers();
       return packsim::run_command(run_options, std::move(spec), g_interrupted);
+    }
+    if (analyze->parsed()) {
+      return packsim::analyze_command(analyze_options,
+                                      packsim::read_scenario(analyze_scenario, parse_overrides(analyze_sets)));
     }
     if (validate->parsed()) {
       return packsim::validate_command(packsim::read_scenario(validate_path, parse_overrides(validate_sets)));

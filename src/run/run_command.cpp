@@ -3,12 +3,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
+#include "analysis/packing_analysis.h"
 #include "run/prepare_run.h"
 #include "run/progress_line.h"
 #include "run/run_directory.h"
 #include "run/run_driver.h"
+#include "io/atomic_file.h"
+#include "io/lammps_dump.h"
 #include "run/run_writer.h"
 #include "scenario/scenario_writer.h"
 
@@ -25,7 +32,80 @@ void describe(const PreparedRun& run) {
               static_cast<unsigned long long>(s.seed));
 }
 
+// One line of the structure measures a researcher looks at first.
+void print_analysis_line(const PackingAnalysis& a) {
+  if (a.spheres) {
+    std::printf("structure: interior FCC %.1f %% of %d", 100 * a.interior_fcc_fraction, a.interior_count);
+    if (a.has_lattice) {
+      std::printf(" | %d complete layers, %d vacancies (%.3g %%)", a.complete_layers, a.vacancies, a.defect_percent);
+    }
+    if (a.packing_efficiency) std::printf(" | e(%d) %.4f", a.complete_layers, *a.packing_efficiency);
+    if (a.packing_efficiency_deep) std::printf(" (%.4f allowing for the layer above)", *a.packing_efficiency_deep);
+    if (a.eg_fraction) std::printf(" | E_g %.4g of the way from the lower to the upper bound", *a.eg_fraction);
+  } else {
+    std::printf("structure: aligned %.1f %% within 5 deg, %.1f %% within 10 deg | P4 %.3f",
+                100 * a.aligned_fraction_5deg, 100 * a.aligned_fraction_10deg, a.cubatic_p4);
+  }
+  std::printf(" | max overlap %.3g d | escaped %d\n", a.max_overlap_d, a.escaped);
+}
+
+[[noreturn]] void bad_input(const std::string& file, const std::string& key, const std::string& sentence) {
+  Diagnostics d;
+  d.error_sentence(SourceLoc{file, 0, 0, ""}, key, sentence);
+  throw InputError{d};
+}
+
+Snapshot read_last_frame(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) bad_input(path, "", "cannot read packing '" + path + "'");
+  std::vector<DumpFrame> frames;
+  try {
+    frames = read_lammps_dump(in, path);
+  } catch (const std::runtime_error& e) {
+    // The reader says "path:line: what"; keep the line as the location.
+    const std::string what = e.what();
+    Diagnostics d;
+    SourceLoc where{path, 0, 0, ""};
+    std::string sentence = what;
+    if (what.rfind(path + ":", 0) == 0) {
+      const size_t colon = what.find(':', path.size() + 1);
+      if (colon != std::string::npos) {
+        where.line = std::atoi(what.substr(path.size() + 1, colon - path.size() - 1).c_str());
+        sentence = what.substr(std::min(what.size(), colon + 2));
+      }
+    }
+    d.error_sentence(where, "", sentence);
+    throw InputError{d};
+  }
+  Snapshot s = std::move(frames.back().snapshot);
+  if (s.particles.empty()) bad_input(path, "", path + ": the packing has zero particles: nothing to analyse");
+  return s;
+}
+
+void check_writable(const std::optional<std::string>& path, bool force, const char* option) {
+  if (path && std::filesystem::exists(*path) && !force) {
+    bad_input(option, option, std::string(option) + ": '" + *path + "' exists; use --force to replace it");
+  }
+}
+
 }  // namespace
+
+int analyze_command(const AnalyzeOptions& options, ScenarioSpec spec) {
+  const PreparedRun run = prepare_run(std::move(spec));
+  const Snapshot packing = read_last_frame(options.dump_path);
+  check_writable(options.json_out, options.force, "--json");
+  check_writable(options.dump_out, options.force, "--dump");
+  const PackingAnalysis analysis = analyze_packing(packing, run.spec, run.container);
+  const std::string json = analysis_json(analysis).dump(2) + "\n";
+  std::fputs(json.c_str(), stdout);
+  if (options.json_out) write_file_atomically(*options.json_out, json);
+  if (options.dump_out) {
+    std::ostringstream dump;
+    write_lammps_frame(dump, packing, analysis_columns(analysis));
+    write_file_atomically(*options.dump_out, dump.str());
+  }
+  return kExitOk;
+}
 
 int validate_command(ScenarioSpec spec) {
   const PreparedRun run = prepare_run(std::move(spec));
@@ -54,7 +134,8 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   info.resolved_toml = resolved;
   info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.exit_status = result.status == RunStatus::Interrupted ? kExitInterrupted : kExitOk;
-  writer.finish(result, info);
+  const PackingAnalysis analysis = analyze_packing(result.final_snapshot, run.spec, run.container);
+  writer.finish(result, info, analysis);
 
   if (result.status == RunStatus::Interrupted) {
     std::fprintf(stderr, "interrupted at t = %.6g s: wrote a consistent packing.dump of the %d particles fed so far\n",
@@ -63,7 +144,9 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   std::printf("placed %d of %d particles | simulated %.6g s (%.6g s skipped while idle, %lld steps) | wall %.3g s | %s\n",
               result.particles, run.spec.particles.count, result.simulated_s, result.skipped_s,
               static_cast<long long>(result.steps), info.wall_seconds, to_string(result.status));
-  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s\n", dir.c_str(),
+  print_analysis_line(analysis);
+  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s%s%s\n", dir.c_str(),
+              analysis.spheres ? " fcc_vs_height.csv" : "", analysis.hsp ? " efficiency.csv" : "",
               run.spec.output.trajectory_interval_s > 0 ? " trajectory.dump" : "");
   return info.exit_status;
 }

@@ -30,4 +30,15 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
 // Checks a scenario without running it; prints what would run.
 int validate_command(ScenarioSpec spec);
 
+struct AnalyzeOptions {
+  std::string dump_path;                // LAMMPS dump; its last frame is analysed
+  std::optional<std::string> json_out;  // also write the analysis object here
+  std::optional<std::string> dump_out;  // write the frame with the per-particle labels here
+  bool force = false;                   // allow replacing json_out / dump_out
+};
+
+// Analyses a packing against the scenario that made it (`spec`: its container and
+// particles); prints the summary.json "analysis" object on stdout.
+int analyze_command(const AnalyzeOptions& options, ScenarioSpec spec);
+
 }  // namespace packsim

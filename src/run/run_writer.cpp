@@ -42,13 +42,17 @@ void RunWriter::on_frame(const Snapshot& snapshot) {
   trajectory_ << frame.str() << std::flush;
 }
 
-void RunWriter::finish(const RunResult& result, const RunInfo& info) {
+void RunWriter::finish(const RunResult& result, const RunInfo& info, const PackingAnalysis& analysis) {
   timeseries_.close();
   if (trajectory_.is_open()) trajectory_.close();
   std::ostringstream dump;
-  write_lammps_frame(dump, result.final_snapshot);
+  write_lammps_frame(dump, result.final_snapshot, analysis_columns(analysis));
   write_file_atomically(dir_ + "/packing.dump", dump.str());
-  write_file_atomically(dir_ + "/summary.json", make_summary(spec_, result, info).dump(2) + "\n");
+  if (analysis.spheres) write_file_atomically(dir_ + "/fcc_vs_height.csv", fcc_vs_height_csv(analysis));
+  if (analysis.hsp) write_file_atomically(dir_ + "/efficiency.csv", efficiency_csv(analysis));
+  nlohmann::json summary = make_summary(spec_, result, info);
+  summary["analysis"] = analysis_json(analysis);
+  write_file_atomically(dir_ + "/summary.json", summary.dump(2) + "\n");
 }
 
 }  // namespace packsim

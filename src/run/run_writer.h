@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "analysis/packing_analysis.h"
 #include "run/run_driver.h"
 
 namespace packsim {
@@ -22,8 +23,9 @@ class RunWriter : public RunObserver {
   RunWriter(std::string dir, const ScenarioSpec& spec, const std::string& resolved_toml);
   void on_sample(const TimeseriesRow& row) override;
   void on_frame(const Snapshot& snapshot) override;
-  // packing.dump (final frame) and summary.json.
-  void finish(const RunResult& result, const RunInfo& info);
+  // packing.dump (final frame with the analysis labels as extra columns), the analysis
+  // tables, and summary.json.
+  void finish(const RunResult& result, const RunInfo& info, const PackingAnalysis& analysis);
 
  private:
   std::string dir_;

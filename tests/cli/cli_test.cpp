@@ -72,10 +72,13 @@ TEST(Cli, RunWritesTheRunDirectory) {
   const auto frames = read_lammps_dump(dump, "packing.dump");
   ASSERT_EQ(frames.size(), 1u);
   EXPECT_EQ(frames[0].snapshot.particles.size(), 4u);
-  // The header names exactly the columns other tools rely on.
+  // The header starts with exactly the columns other tools rely on; the analysis labels follow.
   EXPECT_NE(read_text(dir.file("out/packing.dump"))
-                .find("ITEM: ATOMS id type x y z quatw quati quatj quatk radius shapex shapey shapez\n"),
+                .find("ITEM: ATOMS id type x y z quatw quati quatj quatk radius shapex shapey shapez structure "),
             std::string::npos);
+  EXPECT_EQ(frames[0].extra.count("structure"), 1u);
+  EXPECT_TRUE(s.contains("analysis"));
+  EXPECT_EQ(s["analysis"]["particles"], 4);
 }
 
 TEST(Cli, ResolvedScenarioReproducesTheRun) {
