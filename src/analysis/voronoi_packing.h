@@ -1,6 +1,22 @@
-// Local packing fraction of each sphere: its volume over the volume of its Voronoi cell,
+// Local packing fraction of each particle: its volume over the volume of its Voronoi cell,
 // with the container walls as cutting planes (Voro++, Rycroft, Chaos 19, 041111 (2009)).
 // The paper reports 0.740 +- 0.005 for the interior particles of its crystal.
+//
+// - The tessellation is of the centres (not the radical tessellation): right for equal
+//   spheres, the paper's case.
+// - Cells are cut by every wall plane of a convex container (extended past the rim) and by a
+//   horizontal plane at the highest particle top (max z_i + r_i; for a cube, its highest
+//   corner), which closes the open top. Mesh containers have no planes: their cells are cut by
+//   the bounding box of the container and the particles, 1e-9 d wider on every side, and by
+//   the same top plane (documented limitation: curved or concave walls are not followed).
+// - Particle volume: 4/3 pi r^3 for a sphere; for a cube (half_extents > 0) the outer box,
+//   8 hx hy hz, since the dump does not carry the rounding: an upper bound on the rounded
+//   cube's volume, by 2.4 % for the default rounding of a tenth of the edge.
+// - NaN for a particle whose centre is outside a convex container's walls (it takes no part
+//   in the tessellation, so it cannot steal volume from the particles inside), and wherever
+//   Voro++ returns no cell (e.g. two centres at one point).
+// Coordinates are scaled to units of the largest particle size before they reach Voro++,
+// whose tolerances are absolute (1e-11).
 #pragma once
 
 #include <vector>
@@ -10,9 +26,8 @@
 
 namespace packsim {
 
-// One value per particle; NaN where Voro++ could not compute a cell (reported, not hidden).
-// Convex containers cut cells with their wall planes and the open top is cut at the highest
-// particle top; mesh containers are cut by their bounding box only (documented).
-std::vector<double> voronoi_local_packing_fraction(const Snapshot& packing, const Container& container);
+// One value per particle, in snapshot order.
+std::vector<double> voronoi_local_packing_fraction(const Snapshot& packing,
+                                                   const Container& container);
 
 }  // namespace packsim
