@@ -58,6 +58,11 @@ add_executable(packsim-double src/cli/main.cpp)
 target_link_libraries(packsim-double PRIVATE packsim_core packsim_sim_double CLI11::CLI11)
 set_target_properties(packsim packsim-double PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+option(PACKSIM_BENCHMARKS "Build the benchmarks (bench/)" ON)
+if(PACKSIM_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
 option(PACKSIM_TESTS "Build the test suite" ON)
 if(PACKSIM_TESTS)
   enable_testing()
