@@ -139,28 +139,30 @@ NeighborGrid::NeighborGrid(const std::vector<Vector3d>& points_m, int typical_k)
   const Dims dims = dims_for(extent, cell);
   std::copy(dims.n, dims.n + 3, n_);
   const size_t cells = static_cast<size_t>(dims.cells);
-  std::vector<int> cell_of(count);
+  // No scratch arrays (fresh pages are costly): the cell index is recomputed, and start_
+  // serves as the fill cursor, then is shifted back.
+  auto cell_index = [&](const Vector3d& p) {
+    return (static_cast<size_t>(cell_coord(p.x(), 0)) * n_[1] + cell_coord(p.y(), 1)) * n_[2] +
+           cell_coord(p.z(), 2);
+  };
   start_.assign(cells + 1, 0);
-  for (int i = 0; i < count; ++i) {
-    const Vector3d& p = points_m[i];
-    cell_of[i] = static_cast<int>(
-        (static_cast<size_t>(cell_coord(p.x(), 0)) * n_[1] + cell_coord(p.y(), 1)) * n_[2] +
-        cell_coord(p.z(), 2));
-    ++start_[cell_of[i] + 1];
-  }
+  for (const Vector3d& p : points_m) ++start_[cell_index(p) + 1];
   for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-  std::vector<int> fill(start_.begin(), start_.end() - 1);
   for (auto* v : {&x_m_, &y_m_, &z_m_}) v->resize(count);
   id_.resize(count);
   slot_.resize(count);
   for (int i = 0; i < count; ++i) {
-    const int s = fill[cell_of[i]]++;
-    x_m_[s] = points_m[i].x();
-    y_m_[s] = points_m[i].y();
-    z_m_[s] = points_m[i].z();
+    const Vector3d& p = points_m[i];
+    const int s = start_[cell_index(p)]++;
+    x_m_[s] = p.x();
+    y_m_[s] = p.y();
+    z_m_[s] = p.z();
     id_[s] = i;
     slot_[i] = s;
   }
+  // start_[c] now holds the end of cell c, the start of c + 1.
+  for (size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
+  start_[0] = 0;
 }
 
 int NeighborGrid::nearest_of(int i, int k, int* indices, double* dist2_m2,
