@@ -22,8 +22,9 @@
 // lattice they only occur at the shell gaps of surface particles, which are Other either way.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "analysis/structure_types.h"
 

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <nanoflann.hpp>
 #include <utility>
+
+#include <nanoflann.hpp>
 
 namespace packsim {
 
@@ -26,8 +27,8 @@ struct PointCloud {
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
     nanoflann::L2_Simple_Adaptor<double, PointCloud, double, uint32_t>, PointCloud, 3, uint32_t>;
 
-// Leaf size: 12 measured fastest for 15-nearest queries on an FCC crystal (10..32 are all
-// within ~15 %).
+// Leaf size: nanoflann's default is 10; a little more suits the 10-30-neighbour queries of
+// packings. Not tuned beyond that (a-CNA uses NeighborGrid).
 constexpr size_t kLeafSize = 12;
 
 // The k smallest (squared distance, index) pairs, optionally skipping one index; caller-owned

@@ -6,9 +6,10 @@
 // so a query's answer depends only on the points, not on how the tree happened to split them.
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace packsim {
 

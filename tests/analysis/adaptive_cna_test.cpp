@@ -7,13 +7,14 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
 #include <numeric>
 #include <random>
+
+#include <Eigen/Geometry>
 
 #include "analysis/sphere_lattices.h"
 

@@ -4,9 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "geometry/container_factory.h"
 #include "geometry/convex_hull.h"

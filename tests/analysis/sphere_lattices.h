@@ -3,12 +3,13 @@
 // sequential addition of hard spheres.
 #pragma once
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <unordered_map>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace packsim::test {
 
