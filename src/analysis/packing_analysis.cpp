@@ -199,6 +199,10 @@ PackingAnalysis analyze_packing(const Snapshot& s, const ScenarioSpec& spec, con
 
   const OverlapAudit audit = audit_overlaps(s, container, a.size_m);
   a.touching_wall = audit.touching_wall;
+  // An escaped particle is not part of the packing: keep it out of every interior count.
+  for (size_t i = 0; i < a.touching_wall.size(); ++i) {
+    if (audit.escaped_flags[i]) a.touching_wall[i] = true;
+  }
   a.max_overlap_d = audit.max_overlap_d;
   a.max_wall_overlap_d = audit.max_wall_overlap_d;
   a.escaped = audit.escaped;

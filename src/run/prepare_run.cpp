@@ -32,6 +32,8 @@ void resolve_defaults(ScenarioSpec& s, const Container& c) {
   s.solver.sleep_linear_m_per_s = sleep_linear_m_per_s(s);
   s.solver.sleep_angular_rad_per_s = sleep_angular_rad_per_s(s);
   s.stop.rest_speed_m_per_s = rest_speed_m_per_s(s);
+  s.solver.freeze_distance_m = freeze_distance_m(s);
+  s.solver.thaw_distance_m = thaw_distance_m(s);
   if (!s.stop.time_s) {
     const int batches = (s.particles.count + s.feed.batch - 1) / s.feed.batch;
     s.stop.time_s = (batches - 1) * s.feed.interval_s + 30.0;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "feeders/random_drop_feeder.h"
+#include "run/freezer.h"
 
 namespace packsim {
 
@@ -74,6 +75,16 @@ ContactMaterial wall_material(const ContainerSpec& c) {
   return m;
 }
 
+FreezeSettings freeze_settings(const ScenarioSpec& spec) {
+  FreezeSettings f;
+  f.freeze_distance_m = spec.solver.freeze_distance_m.value();
+  f.thaw_distance_m = spec.solver.thaw_distance_m.value();
+  f.interval_s = spec.solver.freeze_interval_s;
+  // Moving means faster than a body may be and still fall asleep.
+  f.moving_speed_m_per_s = spec.solver.sleep_linear_m_per_s.value();
+  return f;
+}
+
 class Loop {
  public:
   Loop(const PreparedRun& run, RunObserver& observer, const std::atomic<bool>* interrupt)
@@ -83,6 +94,7 @@ class Loop {
         interrupt_(interrupt),
         world_(world_settings(run.spec)),
         feeder_(run.spec, run.container),
+        freezer_(freeze_settings(run.spec)),
         dt_(run.spec.solver.timestep_s),
         size_m_(particle_size_m(run.spec.particles)) {
     if (container_.is_convex()) {
@@ -131,6 +143,7 @@ class Loop {
       }
       // Idle: nothing moves and no effect depends on time, so jump to the next event.
       if (world_.all_asleep()) {
+        if (spec_.solver.freeze) freezer_.update(world_, t_, /*force=*/true);
         const double next = std::min({feeding ? next_feed : kNever, next_sample, next_frame, t_end});
         if (next > t_) {
           skipped_ += next - t_;
@@ -141,6 +154,7 @@ class Loop {
       world_.step();
       ++steps_;
       t_ += dt_;
+      if (spec_.solver.freeze) freezer_.update(world_, t_);
       if (spec_.stop.when == StopWhen::Settled && all_fed) {
         rest_elapsed = world_.max_speed_m_per_s() < spec_.stop.rest_speed_m_per_s.value() ? rest_elapsed + dt_ : 0.0;
         if (rest_elapsed >= spec_.stop.rest_time_s - half_step) break;
@@ -159,6 +173,8 @@ class Loop {
     r.final_snapshot = take_snapshot(world_, container_, steps_, t_);
     r.effects = world_.active_effects();
     r.solver = world_.solver_counters();
+    r.freezes = freezer_.freezes();
+    r.thaws = freezer_.thaws();
     return r;
   }
 
@@ -215,6 +231,7 @@ class Loop {
   const std::atomic<bool>* interrupt_;
   World world_;
   RandomDropFeeder feeder_;
+  Freezer freezer_;
   const double dt_;
   const double size_m_;
   double t_ = 0.0;

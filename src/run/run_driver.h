@@ -54,6 +54,7 @@ struct RunResult {
   Snapshot final_snapshot;
   std::vector<std::string> effects;
   SolverCounters solver;
+  std::int64_t freezes = 0, thaws = 0;  // solver.freeze: bodies frozen and thawed
 };
 
 // WorldSettings for a prepared scenario: the length unit is the particle size and the

@@ -42,6 +42,8 @@ nlohmann::json make_summary(const ScenarioSpec& spec, const RunResult& r, const 
     types.push_back({{"type", i + 1}, {"material", spec.materials[i].name}});
   }
   j["types"] = types;
+  j["freezes"] = r.freezes;
+  j["thaws"] = r.thaws;
   j["settings"] = toml_to_json(info.resolved_toml);
   j["files"] = {{"packing", "packing.dump"},
                 {"timeseries", "timeseries.csv"},

@@ -137,6 +137,12 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
   v.optional_number("sleep_angular", s.sleep_angular_rad_per_s,
                     Key::in("rad/s").unset_means(kDefaultSleepAngularRadPerS, "6 rad/s"));
   v.number("sleep_time", s.sleep_time_s, Key::in("s"));
+  v.boolean("freeze", s.freeze, Key{});
+  v.optional_number("freeze_distance", s.freeze_distance_m,
+                    Key::in("m").unset_means(3.0 * particle_size_m(particles), "3 particle sizes"));
+  v.optional_number("thaw_distance", s.thaw_distance_m,
+                    Key::in("m").unset_means(2.0 * particle_size_m(particles), "2 particle sizes"));
+  v.number("freeze_interval", s.freeze_interval_s, Key::in("s"));
 }
 
 template <class V, class S>

@@ -82,6 +82,11 @@ struct SolverSpec {
   std::optional<double> sleep_linear_m_per_s;    // default: 3 particle sizes per second
   std::optional<double> sleep_angular_rad_per_s;  // default: 6 rad/s
   double sleep_time_s = 0.1;
+  // Freezing settled bodies far from any moving one (run/freezer.h).
+  bool freeze = false;
+  std::optional<double> freeze_distance_m;  // default: 3 particle sizes
+  std::optional<double> thaw_distance_m;    // default: 2 particle sizes
+  double freeze_interval_s = 0.05;
 };
 
 struct StopSpec {
@@ -121,6 +126,8 @@ double particle_size_m(const ParticlesSpec& p);
 double sleep_linear_m_per_s(const ScenarioSpec& s);    // default: 3 particle sizes per second
 double sleep_angular_rad_per_s(const ScenarioSpec& s);  // default: kDefaultSleepAngularRadPerS
 double rest_speed_m_per_s(const ScenarioSpec& s);      // default: 1 particle size per second
+double freeze_distance_m(const ScenarioSpec& s);       // default: 3 particle sizes
+double thaw_distance_m(const ScenarioSpec& s);         // default: 2 particle sizes
 
 // The defaults themselves, for the writer and the docs.
 double default_sleep_linear_m_per_s(const ParticlesSpec& p);

@@ -170,6 +170,9 @@ void check_solver(Checker& c, const SolverSpec& s) {
   c.at_least("solver.iterations", s.iterations, 1);
   c.optional_greater("solver.sleep_linear", s.sleep_linear_m_per_s, 0);
   c.optional_greater("solver.sleep_angular", s.sleep_angular_rad_per_s, 0);
+  c.optional_greater("solver.freeze_distance", s.freeze_distance_m, 0);
+  c.optional_greater("solver.thaw_distance", s.thaw_distance_m, 0);
+  c.greater("solver.freeze_interval", s.freeze_interval_s, 0);
   c.greater("solver.sleep_time", s.sleep_time_s, 0);
 }
 

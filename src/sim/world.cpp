@@ -43,6 +43,8 @@ struct World::Impl {
   std::deque<ContactData> contact_data;
   std::vector<btRigidBody*> bodies;  // dynamic bodies, index = BodyId
   std::vector<BodySpec> specs;
+  std::vector<bool> frozen;
+  int frozen_count = 0;
 
   bool any_friction = false, any_rolling = false, any_restitution = false, any_soft = false;
 
@@ -165,6 +167,7 @@ BodyId World::add_body(const BodySpec& spec) {
   w.shapes.push_back(std::move(shape));
   w.bodies.push_back(body);
   w.specs.push_back(spec);
+  w.frozen.push_back(false);
   w.any_friction |= spec.material.friction > 0;
   w.any_rolling |= spec.material.rolling_friction > 0;
   w.any_restitution |= spec.material.restitution > 0;
@@ -190,7 +193,7 @@ BodyState World::state(BodyId id) const {
   s.orientation = Eigen::Quaterniond(double(q.w()), double(q.x()), double(q.y()), double(q.z()));
   s.velocity_m_per_s = from_bt(b->getLinearVelocity(), impl_->velocity_unit);
   s.angular_velocity_rad_per_s = from_bt(b->getAngularVelocity(), 1.0);
-  s.awake = b->isActive();
+  s.awake = !impl_->frozen[size_t(id)] && b->isActive();
   return s;
 }
 
@@ -198,14 +201,15 @@ const BodySpec& World::spec(BodyId id) const { return impl_->specs.at(id); }
 
 int World::awake_count() const {
   int n = 0;
-  for (const btRigidBody* b : impl_->bodies) n += b->isActive() ? 1 : 0;
+  for (size_t i = 0; i < impl_->bodies.size(); ++i) n += !impl_->frozen[i] && impl_->bodies[i]->isActive() ? 1 : 0;
   return n;
 }
 
 double World::kinetic_energy_j() const {
   double e = 0.0;  // internal units: M L^2 / s^2
-  for (const btRigidBody* b : impl_->bodies) {
-    if (!b->isActive()) continue;  // a sleeping body has zero velocity
+  for (size_t i = 0; i < impl_->bodies.size(); ++i) {
+    const btRigidBody* b = impl_->bodies[i];
+    if (impl_->frozen[i] || !b->isActive()) continue;  // sleeping and frozen bodies do not move
     const btVector3 v = b->getLinearVelocity();
     const btVector3 w = b->getAngularVelocity();
     const btVector3 inv_inertia = b->getInvInertiaDiagLocal();
@@ -221,15 +225,68 @@ double World::kinetic_energy_j() const {
 
 double World::max_speed_m_per_s() const {
   double v2 = 0.0;
-  for (const btRigidBody* b : impl_->bodies) {
-    if (b->isActive()) v2 = std::max(v2, double(b->getLinearVelocity().length2()));
+  for (size_t i = 0; i < impl_->bodies.size(); ++i) {
+    const btRigidBody* b = impl_->bodies[i];
+    if (!impl_->frozen[i] && b->isActive()) v2 = std::max(v2, double(b->getLinearVelocity().length2()));
   }
   return std::sqrt(v2) * impl_->velocity_unit;
 }
 
 void World::wake_all() {
-  for (btRigidBody* b : impl_->bodies) b->activate(true);
+  for (size_t i = 0; i < impl_->bodies.size(); ++i) {
+    if (!impl_->frozen[i]) impl_->bodies[i]->activate(true);
+  }
 }
+
+Eigen::Vector3d World::position_m(BodyId id) const {
+  return from_bt(impl_->bodies[size_t(id)]->getWorldTransform().getOrigin(), impl_->L);
+}
+
+bool World::is_awake(BodyId id) const { return !impl_->frozen[size_t(id)] && impl_->bodies[size_t(id)]->isActive(); }
+
+double World::speed2_m2_per_s2(BodyId id) const {
+  if (impl_->frozen[size_t(id)]) return 0.0;
+  return double(impl_->bodies[size_t(id)]->getLinearVelocity().length2()) * impl_->velocity_unit * impl_->velocity_unit;
+}
+
+void World::freeze(BodyId id) {
+  Impl& w = *impl_;
+  if (w.frozen[size_t(id)]) return;
+  btRigidBody* b = w.bodies[size_t(id)];
+  // Bullet files a body as static or dynamic when it is added, so remove and re-add it.
+  w.world.removeRigidBody(b);
+  b->setLinearVelocity(btVector3(0, 0, 0));
+  b->setAngularVelocity(btVector3(0, 0, 0));
+  b->setMassProps(0, btVector3(0, 0, 0));
+  b->setCollisionFlags(b->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+  b->updateInertiaTensor();
+  w.world.addRigidBody(b);
+  w.frozen[size_t(id)] = true;
+  ++w.frozen_count;
+}
+
+void World::thaw(BodyId id) {
+  Impl& w = *impl_;
+  if (!w.frozen[size_t(id)]) return;
+  btRigidBody* b = w.bodies[size_t(id)];
+  w.world.removeRigidBody(b);
+  b->setCollisionFlags(b->getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT);
+  const btScalar mass = btScalar(w.specs[size_t(id)].mass_kg / w.M);
+  btVector3 inertia(0, 0, 0);
+  b->getCollisionShape()->calculateLocalInertia(mass, inertia);
+  b->setMassProps(mass, inertia);
+  b->updateInertiaTensor();
+  b->setLinearVelocity(btVector3(0, 0, 0));
+  b->setAngularVelocity(btVector3(0, 0, 0));
+  w.world.addRigidBody(b);
+  b->activate(true);
+  if (!w.settings.sleeping) b->setActivationState(DISABLE_DEACTIVATION);
+  w.frozen[size_t(id)] = false;
+  --w.frozen_count;
+}
+
+bool World::is_frozen(BodyId id) const { return impl_->frozen[size_t(id)]; }
+int World::frozen_count() const { return impl_->frozen_count; }
 
 const WorldSettings& World::settings() const { return impl_->settings; }
 const SolverCounters& World::solver_counters() const { return impl_->solver.counters(); }

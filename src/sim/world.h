@@ -95,6 +95,9 @@ class World {
 
   int body_count() const;
   BodyState state(BodyId id) const;
+  Eigen::Vector3d position_m(BodyId id) const;  // cheaper than state() in hot loops
+  bool is_awake(BodyId id) const;
+  double speed2_m2_per_s2(BodyId id) const;  // squared linear speed
   const BodySpec& spec(BodyId id) const;
   int awake_count() const;
   bool all_asleep() const { return awake_count() == 0; }
@@ -102,6 +105,14 @@ class World {
   double max_speed_m_per_s() const;
   // Bring every body out of sleep (e.g. before a time-dependent effect starts).
   void wake_all();
+
+  // Freezing takes a settled body out of the dynamics: it becomes a static collider, so it
+  // still supports its neighbours but joins no simulation island, and a new contact on the
+  // pile no longer wakes the whole pile. Thawing restores its mass and inertia, at rest.
+  void freeze(BodyId id);
+  void thaw(BodyId id);
+  bool is_frozen(BodyId id) const;
+  int frozen_count() const;
 
   const WorldSettings& settings() const;
   const SolverCounters& solver_counters() const;

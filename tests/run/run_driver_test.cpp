@@ -82,6 +82,21 @@ TEST(Headline, ThirtyFiveSpheresSitOnTheIdealLatticeNodes) {
   }
 }
 
+// Freezing settled spheres far from moving ones changes the cost, not the crystal.
+TEST(Freezing, HeadlineCrystalSurvivesFreezing) {
+  NullObserver none;
+  const RunResult r = run_simulation(
+      prepared(hsp_scenario(35), {{"container.edge", "0.15"}, {"solver.freeze", "true"}}), none);
+  ASSERT_EQ(r.particles, 35);
+  EXPECT_GT(r.freezes, 0);
+  const std::vector<LatticeNode> nodes = hsp_fcc_nodes(kD, 12);
+  for (const ParticleRecord& p : r.final_snapshot.particles) {
+    double best = 1e9;
+    for (const LatticeNode& n : nodes) best = std::min(best, (n.position_m - p.position_m).norm() / kD);
+    EXPECT_LT(best, 0.05) << "sphere " << p.id;
+  }
+}
+
 TEST(Determinism, SameSeedSameDumpDifferentSeedDifferentDump) {
   NullObserver none;
   const std::string a = dump_text(run_simulation(prepared(hsp_scenario(12)), none).final_snapshot);

@@ -66,6 +66,10 @@ sleeping = false
 sleep_linear = 0.02
 sleep_angular = 2
 sleep_time = 0.3
+freeze = true
+freeze_distance = 0.012
+thaw_distance = 0.008
+freeze_interval = 0.1
 
 [stop]
 when = "time"
@@ -143,6 +147,10 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(v.sleep_linear_m_per_s, 0.02);
   EXPECT_EQ(v.sleep_angular_rad_per_s, 2.0);
   EXPECT_EQ(v.sleep_time_s, 0.3);
+  EXPECT_TRUE(v.freeze);
+  EXPECT_EQ(v.freeze_distance_m, 0.012);
+  EXPECT_EQ(v.thaw_distance_m, 0.008);
+  EXPECT_EQ(v.freeze_interval_s, 0.1);
 
   EXPECT_EQ(s.stop.when, StopWhen::Time);
   EXPECT_EQ(s.stop.time_s, 12.5);

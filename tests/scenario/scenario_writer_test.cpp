@@ -59,6 +59,10 @@ void expect_same_spec(const ScenarioSpec& a, const ScenarioSpec& b) {
   EXPECT_EQ(a.solver.sleep_linear_m_per_s, b.solver.sleep_linear_m_per_s);
   EXPECT_EQ(a.solver.sleep_angular_rad_per_s, b.solver.sleep_angular_rad_per_s);
   EXPECT_EQ(a.solver.sleep_time_s, b.solver.sleep_time_s);
+  EXPECT_EQ(a.solver.freeze, b.solver.freeze);
+  EXPECT_EQ(a.solver.freeze_distance_m, b.solver.freeze_distance_m);
+  EXPECT_EQ(a.solver.thaw_distance_m, b.solver.thaw_distance_m);
+  EXPECT_EQ(a.solver.freeze_interval_s, b.solver.freeze_interval_s);
   EXPECT_EQ(a.stop.when, b.stop.when);
   EXPECT_EQ(a.stop.time_s, b.stop.time_s);
   EXPECT_EQ(a.stop.rest_speed_m_per_s, b.stop.rest_speed_m_per_s);
@@ -73,6 +77,8 @@ ScenarioSpec resolved(ScenarioSpec s) {
   s.solver.sleep_linear_m_per_s = sleep_linear_m_per_s(s);
   s.solver.sleep_angular_rad_per_s = sleep_angular_rad_per_s(s);
   s.stop.rest_speed_m_per_s = rest_speed_m_per_s(s);
+  s.solver.freeze_distance_m = freeze_distance_m(s);
+  s.solver.thaw_distance_m = thaw_distance_m(s);
   return s;
 }
 

@@ -194,3 +194,28 @@ TEST(Precision, ThisBinaryIsFloat) { EXPECT_STREQ(World::bullet_precision(), "fl
 
 }  // namespace
 }  // namespace packsim
+
+namespace packsim {
+namespace {
+
+TEST(Freezing, FrozenBodyHoldsStillAndSupportsThenThawsAndFalls) {
+  World w(test_settings(1e-3));
+  const BodyId base = w.add_body(sphere_at({0, 0, 0.05}));
+  w.freeze(base);
+  EXPECT_TRUE(w.is_frozen(base));
+  EXPECT_EQ(w.frozen_count(), 1);
+  EXPECT_EQ(w.awake_count(), 0);
+  // A sphere dropped onto the frozen one comes to rest on top of it.
+  const BodyId top = w.add_body(sphere_at({0, 0, 0.05 + 1.5 * kD}));
+  run_for(w, 0.5);
+  EXPECT_NEAR(w.position_m(base).z(), 0.05, 1e-12);  // static: not moved by gravity or the impact
+  EXPECT_NEAR(w.position_m(top).z(), 0.05 + kD, 0.01 * kD);
+  // Thawed, it falls freely again (no floor): ballistic within the Euler error.
+  w.thaw(base);
+  EXPECT_FALSE(w.is_frozen(base));
+  run_for(w, 0.1);
+  EXPECT_NEAR(w.position_m(base).z(), 0.05 - 0.5 * kG * 0.01, 0.5 * kG * 1e-3 * 0.1 + 1e-6);
+}
+
+}  // namespace
+}  // namespace packsim
