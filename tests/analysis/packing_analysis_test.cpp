@@ -149,3 +149,32 @@ TEST(PackingAnalysis, AnEscapedSphereIsFlagged) {
 
 }  // namespace
 }  // namespace packsim
+
+namespace packsim {
+namespace {
+
+TEST(PackingAnalysis, RandomSequentialAdditionInTheHspIsFarFromTheCrystal) {
+  const ScenarioSpec spec = hsp_spec();
+  const Container container = build_container(spec.container, ".");
+  // Hard spheres placed at random below 8 d (no gravity, no contact): a random packing.
+  std::mt19937_64 rng(11);
+  const double h = 8 * kD;
+  std::uniform_real_distribution<double> ux(-h, h), uz(0, h);
+  std::vector<Eigen::Vector3d> c;
+  for (int attempt = 0; attempt < 400000 && c.size() < 250; ++attempt) {
+    const Eigen::Vector3d p(ux(rng), ux(rng), uz(rng));
+    if (!container.contains(p, kD / 2)) continue;
+    bool free = true;
+    for (const auto& q : c) free = free && (p - q).norm() >= kD;
+    if (free) c.push_back(p);
+  }
+  ASSERT_GT(c.size(), 80u);  // RSA in this region saturates near 95 spheres
+  const PackingAnalysis a = analyze_packing(spheres_at(c), spec, container);
+  EXPECT_LT(a.within_0_15, 0.5);  // most spheres are off the ideal nodes
+  ASSERT_FALSE(a.efficiency.empty());
+  EXPECT_LT(a.efficiency[4].e, 0.8);  // e(5) well below 1
+  EXPECT_LT(double(a.counts[int(StructureType::FCC)]) / a.particles, 0.05);
+}
+
+}  // namespace
+}  // namespace packsim

@@ -298,3 +298,77 @@ TEST(Cli, MeshContainerHoldsSpheresLikeTheConvexOne) {
 
 }  // namespace
 }  // namespace packsim::test
+
+namespace packsim::test {
+namespace {
+
+const std::string kDumpHeader =
+    "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%N%\nITEM: BOX BOUNDS ff ff ff\n-0.1 0.1\n-0.1 0.1\n0 0.2\n";
+
+std::string dump_with(const std::string& count, const std::string& columns_and_rows) {
+  std::string h = kDumpHeader;
+  h.replace(h.find("%N%"), 3, count);
+  return h + columns_and_rows;
+}
+
+TEST(CliAnalyze, PrintsTheAnalysisObjectOfARun) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  ASSERT_EQ(run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("out")).exit_status, 0);
+  const CommandResult r = run_packsim("analyze " + dir.file("out/packing.dump") + " --scenario " + dir.file("s.toml") +
+                                      " --json " + dir.file("a.json") + " --dump " + dir.file("labelled.dump"));
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const nlohmann::json printed = nlohmann::json::parse(r.output);
+  const nlohmann::json in_summary = read_json(dir.file("out/summary.json"))["analysis"];
+  EXPECT_EQ(printed, in_summary);  // the same object, the same numbers
+  EXPECT_EQ(read_json(dir.file("a.json")), printed);
+  std::ifstream labelled(dir.file("labelled.dump"));
+  EXPECT_EQ(read_lammps_dump(labelled, "labelled.dump")[0].extra.count("structure"), 1u);
+  // An existing output is not overwritten without --force.
+  EXPECT_EQ(run_packsim("analyze " + dir.file("out/packing.dump") + " --scenario " + dir.file("s.toml") + " --json " +
+                        dir.file("a.json"))
+                .exit_status,
+            2);
+}
+
+struct BadDump {
+  std::string name;
+  std::string dump;
+  std::string says;
+};
+
+void PrintTo(const BadDump& c, std::ostream* os) { *os << c.name; }
+
+class BadDumpTest : public ::testing::TestWithParam<BadDump> {};
+
+TEST_P(BadDumpTest, ClearErrorExitTwo) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  write_text(dir.file("bad.dump"), GetParam().dump);
+  const CommandResult r = run_packsim("analyze " + dir.file("bad.dump") + " --scenario " + dir.file("s.toml"));
+  EXPECT_EQ(r.exit_status, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.dump"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(GetParam().says), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadDumpTest,
+    ::testing::Values(BadDump{"missing_column", dump_with("1", "ITEM: ATOMS id type x y\n1 1 0 0\n"), "missing column 'z'"},
+                      BadDump{"nan", dump_with("1", "ITEM: ATOMS id type x y z radius\n1 1 0 0 nan 0.0025\n"),
+                              "not finite"},
+                      BadDump{"zero_particles", dump_with("0", "ITEM: ATOMS id type x y z radius\n"), "zero particles"},
+                      BadDump{"short_row", dump_with("2", "ITEM: ATOMS id type x y z radius\n1 1 0 0 0.01 0.0025\n"),
+                              "unexpected end of file"},
+                      BadDump{"not_a_dump", "hello\n", "ITEM: TIMESTEP"}),
+    [](const ::testing::TestParamInfo<BadDump>& info) { return info.param.name; });
+
+TEST(CliAnalyze, MissingDumpIsBadInput) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  const CommandResult r = run_packsim("analyze " + dir.file("none.dump") + " --scenario " + dir.file("s.toml"));
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.output.find("none.dump"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace packsim::test
