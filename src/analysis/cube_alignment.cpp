@@ -7,8 +7,7 @@
 #include <cstdint>
 #include <numeric>
 
-#include <nanoflann.hpp>
-
+#include "analysis/neighbor_index.h"
 #include "geometry/table1.h"
 
 namespace packsim {
@@ -112,18 +111,6 @@ Vector3d refine_direction(const QuarticForm& form, Vector3d n) {
   }
   return n;
 }
-
-// nanoflann adaptor over cube centres. Kept here rather than shared so this file depends on
-// nothing but nanoflann; analysis/neighbor_index.h (a-CNA) offers the same radius query.
-struct CentreCloud {
-  const std::vector<Vector3d>& points;
-  size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(size_t i, size_t d) const { return points[i][int(d)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
-};
-using CentreTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CentreCloud>, CentreCloud, 3>;
 
 // v minus its nearest integer vector: the offset from the nearest node in lattice units.
 Vector3d wrap_to_cell(const Vector3d& v) {
@@ -364,16 +351,14 @@ std::vector<double> local_cubatic_order(const std::vector<Vector3d>& centres_m,
     r[i] = orientations[i].normalized().toRotationMatrix();
     rt[i] = r[i].transpose();
   }
-  const CentreCloud cloud{centres_m};
-  CentreTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // builds the index
-  // Sorted results: the sum runs in a fixed order (by distance), whatever the tree's splits.
-  const nanoflann::SearchParams params(32, 0.0f, true);
-  std::vector<std::pair<std::uint32_t, double>> found;
+  const NeighborIndex index(centres_m);
+  // Results come in index order: the sum runs in a fixed order, whatever the tree's splits.
+  std::vector<int> found;
   for (int i = 0; i < n; ++i) {
-    tree.radiusSearch(centres_m[i].data(), cutoff_m * cutoff_m, found, params);
+    index.within(centres_m[i], cutoff_m, found);
     double sum = 0;
     int neighbours = 0;
-    for (const auto& [j, dist2] : found) {
+    for (const int j : found) {
       if (int(j) == i) continue;
       // c_ab = u_ia . u_jb are the entries of R_i^T R_j; with each row's squares summing
       // to 1, sum_ab (35 c^4 - 30 c^2 + 3) = 35 sum c^4 - 63.
