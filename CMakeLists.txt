@@ -52,10 +52,12 @@ target_link_libraries(packsim_sim_double PRIVATE PkgConfig::BULLET64)
 target_link_libraries(packsim_sim_float INTERFACE PkgConfig::BULLET)
 target_link_libraries(packsim_sim_double INTERFACE PkgConfig::BULLET64)
 
+add_subdirectory(render)
+
 add_executable(packsim src/cli/main.cpp)
-target_link_libraries(packsim PRIVATE packsim_core packsim_sim_float CLI11::CLI11)
+target_link_libraries(packsim PRIVATE packsim_core packsim_sim_float packsim_render CLI11::CLI11)
 add_executable(packsim-double src/cli/main.cpp)
-target_link_libraries(packsim-double PRIVATE packsim_core packsim_sim_double CLI11::CLI11)
+target_link_libraries(packsim-double PRIVATE packsim_core packsim_sim_double packsim_render CLI11::CLI11)
 set_target_properties(packsim packsim-double PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(PACKSIM_BENCHMARKS "Build the benchmarks (bench/)" ON)
