@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "render/commands.h"
 #include "run/run_command.h"
 #include "scenario/scenario_reader.h"
 #include "sim/world.h"
@@ -87,6 +88,7 @@ int main(int argc, char** argv) {
   analyze->add_option("--json", analyze_options.json_out, "Also write the analysis object to this file");
   analyze->add_option("--dump", analyze_options.dump_out, "Write the frame with per-particle labels for OVITO");
   analyze->add_flag("--force", analyze_options.force, "Replace existing --json / --dump files");
+  const auto render_commands = packsim::render::add_commands(app);  // render, figures, landscape, report
 
   try {
     app.parse(argc, argv);
@@ -107,6 +109,7 @@ int main(int argc, char** argv) {
       return packsim::analyze_command(analyze_options,
                                       packsim::read_scenario(analyze_scenario, parse_overrides(analyze_sets)));
     }
+    if (render_commands->parsed()) return render_commands->run();
     if (validate->parsed()) {
       return packsim::validate_command(packsim::read_scenario(validate_path, parse_overrides(validate_sets)));
     }
