@@ -372,3 +372,21 @@ TEST(CliAnalyze, MissingDumpIsBadInput) {
 
 }  // namespace
 }  // namespace packsim::test
+
+namespace packsim::test {
+namespace {
+
+// Every example scenario is valid (the long ones run in full only as benchmarks).
+TEST(Cli, EveryExampleScenarioValidates) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(PACKSIM_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".toml") continue;
+    const CommandResult r = run_packsim("validate " + entry.path().string());
+    EXPECT_EQ(r.exit_status, 0) << entry.path() << "\n" << r.output;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+}
+
+}  // namespace
+}  // namespace packsim::test
