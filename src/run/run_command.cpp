@@ -119,6 +119,7 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   const PreparedRun run = prepare_run(std::move(spec));
   const std::string dir = choose_run_directory(options.out, options.scenario_path, options.force);
   const std::string resolved = write_resolved_toml(run.spec);
+  const std::unique_ptr<RunExtension> extension = options.extension ? options.extension(run, dir) : nullptr;
   create_run_directory(dir, options.force);
 
   const auto start = std::chrono::steady_clock::now();
@@ -127,6 +128,7 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   ObserverList observers;
   observers.add(&writer);
   observers.add(&progress);
+  if (extension) observers.add(extension.get());
   const RunResult result = run_simulation(run, observers, &interrupt);
   progress.finish();
 
@@ -136,6 +138,7 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   info.exit_status = result.status == RunStatus::Interrupted ? kExitInterrupted : kExitOk;
   const PackingAnalysis analysis = analyze_packing(result.final_snapshot, run.spec, run.container);
   writer.finish(result, info, analysis);
+  if (extension) extension->finish(result);
 
   if (result.status == RunStatus::Interrupted) {
     std::fprintf(stderr, "interrupted at t = %.6g s: wrote a consistent packing.dump of the %d particles fed so far\n",
@@ -145,9 +148,10 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
               result.particles, run.spec.particles.count, result.simulated_s, result.skipped_s,
               static_cast<long long>(result.steps), info.wall_seconds, to_string(result.status));
   print_analysis_line(analysis);
-  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s%s%s\n", dir.c_str(),
+  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s%s%s%s\n", dir.c_str(),
               analysis.spheres ? " fcc_vs_height.csv" : "", analysis.hsp ? " efficiency.csv" : "",
-              run.spec.output.trajectory_interval_s > 0 ? " trajectory.dump" : "");
+              run.spec.output.trajectory_interval_s > 0 ? " trajectory.dump" : "",
+              extension ? extension->files().c_str() : "");
   return info.exit_status;
 }
 

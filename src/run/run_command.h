@@ -2,10 +2,14 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "run/prepare_run.h"
+#include "run/run_driver.h"
 #include "scenario/scenario_reader.h"
 
 namespace packsim {
@@ -16,11 +20,25 @@ constexpr int kExitInternal = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInterrupted = 130;
 
+// An observer from a library the core does not link (render/: the [render] frames), made by
+// a factory the program passes in, so the core stays free of OpenGL.
+class RunExtension : public RunObserver {
+ public:
+  // After the run, before the closing report.
+  virtual void finish(const RunResult&) {}
+  // Files it wrote, for the report's "files in DIR/:" line: " frames/ movie.mp4".
+  virtual std::string files() const { return ""; }
+};
+// Called after the scenario is prepared and before the run directory `dir` exists; throws
+// InputError for a setting it cannot use; returns nullptr when the scenario needs nothing.
+using RunExtensionFactory = std::function<std::unique_ptr<RunExtension>(const PreparedRun&, const std::string& dir)>;
+
 struct RunOptions {
   std::string scenario_path;
   std::optional<std::string> out;
   std::vector<Override> overrides;
   bool force = false;
+  RunExtensionFactory extension;  // may be empty
 };
 
 // Runs a scenario (already read into `spec`) into its run directory; prints the closing

@@ -111,6 +111,8 @@ class Loop {
     const double half_step = 0.5 * dt_;
     double next_feed = 0.0, next_sample = 0.0;
     double next_frame = frame_every > 0 ? 0.0 : kNever;
+    const double render_every = spec_.render.interval_s.value_or(0.0);
+    double next_render = render_every > 0 ? 0.0 : kNever;
     double rest_elapsed = 0.0;
     bool feeding = true;
     RunStatus status = RunStatus::Settled;
@@ -133,6 +135,10 @@ class Loop {
         observer_.on_frame(take_snapshot(world_, container_, steps_, t_));
         next_frame += frame_every;
       }
+      if (t_ >= next_render - half_step) {
+        observer_.on_render_frame(take_snapshot(world_, container_, steps_, t_));
+        next_render += render_every;
+      }
       if ((loop_count_++ & 255) == 0) report_progress(t_end);
 
       const bool all_fed = !feeding;
@@ -144,7 +150,7 @@ class Loop {
       // Idle: nothing moves and no effect depends on time, so jump to the next event.
       if (world_.all_asleep()) {
         if (spec_.solver.freeze) freezer_.update(world_, t_, /*force=*/true);
-        const double next = std::min({feeding ? next_feed : kNever, next_sample, next_frame, t_end});
+        const double next = std::min({feeding ? next_feed : kNever, next_sample, next_frame, next_render, t_end});
         if (next > t_) {
           skipped_ += next - t_;
           t_ = next;

@@ -38,6 +38,8 @@ class RunObserver {
   virtual ~RunObserver() = default;
   virtual void on_sample(const TimeseriesRow&) {}
   virtual void on_frame(const Snapshot&) {}
+  // Every render.interval of simulated time when the scenario sets it (render/frame_recorder.h).
+  virtual void on_render_frame(const Snapshot&) {}
   virtual void on_progress(const RunProgress&) {}
 };
 

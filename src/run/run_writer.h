@@ -40,6 +40,7 @@ class ObserverList : public RunObserver {
   void add(RunObserver* o) { observers_.push_back(o); }
   void on_sample(const TimeseriesRow& r) override { for (auto* o : observers_) o->on_sample(r); }
   void on_frame(const Snapshot& s) override { for (auto* o : observers_) o->on_frame(s); }
+  void on_render_frame(const Snapshot& s) override { for (auto* o : observers_) o->on_render_frame(s); }
   void on_progress(const RunProgress& p) override { for (auto* o : observers_) o->on_progress(p); }
 
  private:

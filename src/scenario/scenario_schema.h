@@ -161,6 +161,19 @@ void visit_output(V& v, O& o) {
   v.number("timeseries_interval", o.timeseries_interval_s, Key::in("s"));
 }
 
+template <class V, class R>
+void visit_render(V& v, R& r) {
+  v.optional_number("interval", r.interval_s, Key::in("s").unset_means("no frames, no OpenGL"));
+  const bool on = r.interval_s.has_value();
+  v.string("view", r.view, Key{}.used_if(on));
+  v.string("color_by", r.color_by, Key{}.used_if(on));
+  v.integer("width", r.width_px, Key::in("px").used_if(on));
+  v.integer("height", r.height_px, Key::in("px").used_if(on));
+  v.integer("supersample", r.supersample, Key{}.used_if(on));
+  v.boolean("movie", r.movie, Key{}.used_if(on));
+  v.number("fps", r.fps, Key::in("1/s").used_if(on));
+}
+
 // The whole file. Top-level keys come first: TOML puts them before any [table].
 template <class V, class Spec>
 void visit_scenario(V& v, Spec& s) {
@@ -173,6 +186,7 @@ void visit_scenario(V& v, Spec& s) {
   v.section("solver", [&] { visit_solver(v, s.solver, s.particles); });
   v.section("stop", [&] { visit_stop(v, s.stop, s.particles); });
   v.section("output", [&] { visit_output(v, s.output); });
+  v.section("render", [&] { visit_render(v, s.render); });
 }
 
 // The unit declared for a dotted key ("" when dimensionless). materials.NAME.KEY is looked

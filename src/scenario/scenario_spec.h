@@ -101,6 +101,19 @@ struct OutputSpec {
   double timeseries_interval_s = 0.05;
 };
 
+// Frames rendered during the run (render/frame_recorder.h). Without `interval_s` nothing is
+// rendered and no OpenGL context is created.
+struct RenderSpec {
+  std::optional<double> interval_s;  // simulated time between frames
+  std::string view = "iso";          // as packsim render --view
+  std::string color_by = "auto";     // as packsim render --color-by
+  int width_px = 1280;
+  int height_px = 720;
+  int supersample = 1;               // 1: frames are many; 2 for figures
+  bool movie = true;                 // movie.mp4 at the end, where ffmpeg is installed
+  double fps = 25;                   // frames per second of the movie
+};
+
 struct ScenarioSpec {
   std::string source_file;  // the scenario file as given (for messages and relative paths)
   std::uint64_t seed = 1;
@@ -112,6 +125,7 @@ struct ScenarioSpec {
   SolverSpec solver;
   StopSpec stop;
   OutputSpec output;
+  RenderSpec render;
   // Where each dotted key came from (file:line:column, or "--set"); used by validate().
   std::map<std::string, SourceLoc> locations;
 };

@@ -184,6 +184,16 @@ void check_stop(Checker& c, const StopSpec& s) {
   c.at_least("stop.rest_time", s.rest_time_s, 0);
 }
 
+// Numbers only: the view and color_by words are checked by the renderer's own parsers
+// (render/frame_recorder.cpp) when the run is prepared, before anything is written.
+void check_render(Checker& c, const RenderSpec& r) {
+  c.optional_greater("render.interval", r.interval_s, 0);
+  c.within("render.width", r.width_px, 16, 8192);
+  c.within("render.height", r.height_px, 16, 8192);
+  c.within("render.supersample", r.supersample, 1, 4);
+  c.greater("render.fps", r.fps, 0);
+}
+
 }  // namespace
 
 void validate(const ScenarioSpec& spec, Diagnostics& diag) {
@@ -201,6 +211,7 @@ void validate(const ScenarioSpec& spec, Diagnostics& diag) {
   check_stop(c, spec.stop);
   c.at_least("output.trajectory_interval", spec.output.trajectory_interval_s, 0);
   c.greater("output.timeseries_interval", spec.output.timeseries_interval_s, 0);
+  check_render(c, spec.render);
 }
 
 }  // namespace packsim

@@ -80,6 +80,16 @@ rest_time = 0.2
 [output]
 trajectory_interval = 0.1
 timeseries_interval = 0.02
+
+[render]
+interval = 0.5
+view = "top"
+color_by = "height"
+width = 640
+height = 480
+supersample = 2
+movie = false
+fps = 12
 )";
 
 TEST(ReadScenario, FullScenarioReadsEveryKey) {
@@ -159,6 +169,14 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
 
   EXPECT_EQ(s.output.trajectory_interval_s, 0.1);
   EXPECT_EQ(s.output.timeseries_interval_s, 0.02);
+  EXPECT_EQ(s.render.interval_s, 0.5);
+  EXPECT_EQ(s.render.view, "top");
+  EXPECT_EQ(s.render.color_by, "height");
+  EXPECT_EQ(s.render.width_px, 640);
+  EXPECT_EQ(s.render.height_px, 480);
+  EXPECT_EQ(s.render.supersample, 2);
+  EXPECT_FALSE(s.render.movie);
+  EXPECT_EQ(s.render.fps, 12);
 
   Diagnostics diag;
   validate(s, diag);
