@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
       const char* wanted = packsim::to_string(spec.solver.precision);
       if (std::string(wanted) != packsim::World::bullet_precision()) hand_to_sibling(wanted, argv);
       install_signal_handlers();
+      run_options.extension = packsim::render::make_frame_recorder;  // [render] frames, no OpenGL without
       return packsim::run_command(run_options, std::move(spec), g_interrupted);
     }
     if (analyze->parsed()) {
