@@ -33,6 +33,7 @@ WorldSettings world_settings(const ScenarioSpec& spec) {
   w.sleep_linear_m_per_s = spec.solver.sleep_linear_m_per_s.value();
   w.sleep_angular_rad_per_s = spec.solver.sleep_angular_rad_per_s.value();
   w.sleep_time_s = spec.solver.sleep_time_s;
+  w.ccd = spec.solver.ccd;
   return w;
 }
 

@@ -143,6 +143,7 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
   v.optional_number("thaw_distance", s.thaw_distance_m,
                     Key::in("m").unset_means(2.0 * particle_size_m(particles), "2 particle sizes"));
   v.number("freeze_interval", s.freeze_interval_s, Key::in("s"));
+  v.boolean("ccd", s.ccd, Key{});
 }
 
 template <class V, class S>

@@ -87,6 +87,7 @@ struct SolverSpec {
   std::optional<double> freeze_distance_m;  // default: 3 particle sizes
   std::optional<double> thaw_distance_m;    // default: 2 particle sizes
   double freeze_interval_s = 0.05;
+  bool ccd = true;  // continuous collision detection for bodies faster than half their size per step
 };
 
 struct StopSpec {

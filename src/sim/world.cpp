@@ -162,6 +162,12 @@ BodyId World::add_body(const BodySpec& spec) {
   body->setAngularVelocity(to_bt(spec.angular_velocity_rad_per_s, 1.0));
   w.apply_material(body, spec.material, w.make_contact_data(spec.material, radius_internal));
   if (!w.settings.sleeping) body->setActivationState(DISABLE_DEACTIVATION);
+  if (w.settings.ccd) {
+    // Bullet sweeps a sphere of this radius when the body moves more than the threshold in
+    // one step; slower bodies cost nothing extra.
+    body->setCcdMotionThreshold(btScalar(0.5 * radius_internal));
+    body->setCcdSweptSphereRadius(btScalar(0.9 * radius_internal));
+  }
   w.world.addRigidBody(body);
 
   w.shapes.push_back(std::move(shape));

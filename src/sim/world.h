@@ -33,6 +33,9 @@ struct WorldSettings {
   double sleep_angular_rad_per_s = 6.0;
   double sleep_time_s = 0.1;  // below both thresholds this long -> asleep
   bool deterministic_pairs = true;  // sort the overlapping-pair cache (btDispatcherInfo)
+  // Continuous collision detection: a body that moves more than half its size in one step is
+  // swept, so a fast particle cannot pass through a wall or a particle between two steps.
+  bool ccd = true;
 };
 
 // Contact properties of one body; pair values are mixed (contact_mixing.h).

@@ -70,6 +70,7 @@ freeze = true
 freeze_distance = 0.012
 thaw_distance = 0.008
 freeze_interval = 0.1
+ccd = false
 
 [stop]
 when = "time"
@@ -161,6 +162,7 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(v.freeze_distance_m, 0.012);
   EXPECT_EQ(v.thaw_distance_m, 0.008);
   EXPECT_EQ(v.freeze_interval_s, 0.1);
+  EXPECT_FALSE(v.ccd);
 
   EXPECT_EQ(s.stop.when, StopWhen::Time);
   EXPECT_EQ(s.stop.time_s, 12.5);

@@ -63,6 +63,7 @@ void expect_same_spec(const ScenarioSpec& a, const ScenarioSpec& b) {
   EXPECT_EQ(a.solver.freeze_distance_m, b.solver.freeze_distance_m);
   EXPECT_EQ(a.solver.thaw_distance_m, b.solver.thaw_distance_m);
   EXPECT_EQ(a.solver.freeze_interval_s, b.solver.freeze_interval_s);
+  EXPECT_EQ(a.solver.ccd, b.solver.ccd);
   EXPECT_EQ(a.stop.when, b.stop.when);
   EXPECT_EQ(a.stop.time_s, b.stop.time_s);
   EXPECT_EQ(a.stop.rest_speed_m_per_s, b.stop.rest_speed_m_per_s);
