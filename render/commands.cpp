@@ -1,5 +1,6 @@
 #include "render/commands.h"
 
+#include "render/figures_command.h"
 #include "render/render_command.h"
 
 namespace packsim::render {
@@ -28,18 +29,28 @@ class RegisteredCommands : public Commands {
     render_->add_flag("!--no-ao", r.ambient_occlusion, "No ambient occlusion");
     render_->add_option("-o,--out", r.out, "PNG file to write")->required();
     render_->add_flag("--force", r.force, "Replace an existing output file");
+
+    figures_ = app.add_subcommand("figures", "The paper's plots (Figs. 4, A2b, A3b, A4b) from run directories, with gnuplot.");
+    FiguresOptions& f = figures_options_;
+    figures_->add_option("runs", f.run_dirs, "Run directories (several for Fig. A4b: one point per run)")->required();
+    figures_->add_option("-o,--out", f.out, "Folder for NAME.dat, NAME.gp, NAME.png (default RUN_DIR/figures)");
+    figures_->add_option("--size", f.size, "WIDTHxHEIGHT of each PNG")->capture_default_str();
+    figures_->add_flag("--force", f.force, "Replace existing figure files");
   }
 
-  bool parsed() const override { return render_->parsed(); }
+  bool parsed() const override { return render_->parsed() || figures_->parsed(); }
 
   int run() override {
     if (render_->parsed()) return render_command(render_options_);
+    if (figures_->parsed()) return figures_command(figures_options_);
     return 1;
   }
 
  private:
   CLI::App* render_ = nullptr;
   RenderOptions render_options_;
+  CLI::App* figures_ = nullptr;
+  FiguresOptions figures_options_;
 };
 
 }  // namespace

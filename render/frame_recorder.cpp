@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "render/gnuplot.h"
 #include "render/scene.h"
 #include "scenario/diagnostics.h"
 #include "scenario/number_format.h"
@@ -34,20 +35,6 @@ namespace {
 std::string as_key_message(const std::string& what) {
   const std::size_t at = what.find("expected ");
   return at == std::string::npos ? what : "must be " + what.substr(at + 9);
-}
-
-// The first executable `name` on the PATH, or "".
-std::string find_on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  if (!path) return "";
-  std::string dirs = path;
-  for (std::size_t start = 0; start <= dirs.size();) {
-    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
-    const std::string candidate = (end > start ? dirs.substr(start, end - start) : ".") + "/" + name;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
-    start = end + 1;
-  }
-  return "";
 }
 
 // Runs a program with arguments (no shell, so paths need no quoting); its exit status.
@@ -143,7 +130,7 @@ void FrameRecorder::finish(const RunResult& result) {
 }
 
 void FrameRecorder::write_movie() {
-  const std::string ffmpeg = find_on_path("ffmpeg");
+  const std::string ffmpeg = find_program("ffmpeg");
   if (ffmpeg.empty()) {
     movie_note_ = " (no movie: ffmpeg is not installed)";
     std::fprintf(stderr, "render: no movie.mp4: ffmpeg is not on the PATH (the frames are in %s/frames/)\n", dir_.c_str());
