@@ -1,6 +1,7 @@
 #include "render/commands.h"
 
 #include "render/figures_command.h"
+#include "render/landscape_command.h"
 #include "render/render_command.h"
 
 namespace packsim::render {
@@ -36,13 +37,29 @@ class RegisteredCommands : public Commands {
     figures_->add_option("-o,--out", f.out, "Folder for NAME.dat, NAME.gp, NAME.png (default RUN_DIR/figures)");
     figures_->add_option("--size", f.size, "WIDTHxHEIGHT of each PNG")->capture_default_str();
     figures_->add_flag("--force", f.force, "Replace existing figure files");
+
+    landscape_ = app.add_subcommand(
+        "landscape", "Potential energy of one more sphere over the bed (paper Fig. 3b): contour map and CSV.");
+    LandscapeOptions& l = landscape_options_;
+    landscape_->add_option("packing", l.dump_path, "LAMMPS dump of a sphere packing")->required();
+    landscape_->add_option("--scenario", l.scenario_path,
+                           "Scenario of the run, for the container (default: scenario.resolved.toml beside the dump)");
+    landscape_->add_option("--set", l.sets, "Override a scenario key, as for run");
+    landscape_->add_option("--frame", l.frame, "Dump frame: 0 the first, -1 the last")->capture_default_str();
+    landscape_->add_option("--step", l.step_d, "Grid spacing in diameters")->capture_default_str();
+    landscape_->add_option("--fit", l.fit, "particles (the bed and 1.5 d around) or all (the container)")
+        ->capture_default_str();
+    landscape_->add_option("--size", l.size, "WIDTHxHEIGHT of the PNG")->capture_default_str();
+    landscape_->add_option("-o,--out", l.out, "PNG to write; the CSVs and script go beside it")->required();
+    landscape_->add_flag("--force", l.force, "Replace existing output files");
   }
 
-  bool parsed() const override { return render_->parsed() || figures_->parsed(); }
+  bool parsed() const override { return render_->parsed() || figures_->parsed() || landscape_->parsed(); }
 
   int run() override {
     if (render_->parsed()) return render_command(render_options_);
     if (figures_->parsed()) return figures_command(figures_options_);
+    if (landscape_->parsed()) return landscape_command(landscape_options_);
     return 1;
   }
 
@@ -51,6 +68,8 @@ class RegisteredCommands : public Commands {
   RenderOptions render_options_;
   CLI::App* figures_ = nullptr;
   FiguresOptions figures_options_;
+  CLI::App* landscape_ = nullptr;
+  LandscapeOptions landscape_options_;
 };
 
 }  // namespace
