@@ -3,6 +3,7 @@
 #include "render/figures_command.h"
 #include "render/landscape_command.h"
 #include "render/render_command.h"
+#include "render/report_command.h"
 
 namespace packsim::render {
 
@@ -52,14 +53,23 @@ class RegisteredCommands : public Commands {
     landscape_->add_option("--size", l.size, "WIDTHxHEIGHT of the PNG")->capture_default_str();
     landscape_->add_option("-o,--out", l.out, "PNG to write; the CSVs and script go beside it")->required();
     landscape_->add_flag("--force", l.force, "Replace existing output files");
+
+    report_ = app.add_subcommand("report", "One self-contained HTML page of a run: scenario, numbers next to the paper's, "
+                                           "renders, figures.");
+    report_->add_option("run", report_options_.run_dir, "Run directory")->required();
+    report_->add_option("-o,--out", report_options_.out, "HTML file (default RUN_DIR/report.html)");
+    report_->add_flag("--force", report_options_.force, "Replace an existing page");
   }
 
-  bool parsed() const override { return render_->parsed() || figures_->parsed() || landscape_->parsed(); }
+  bool parsed() const override {
+    return render_->parsed() || figures_->parsed() || landscape_->parsed() || report_->parsed();
+  }
 
   int run() override {
     if (render_->parsed()) return render_command(render_options_);
     if (figures_->parsed()) return figures_command(figures_options_);
     if (landscape_->parsed()) return landscape_command(landscape_options_);
+    if (report_->parsed()) return report_command(report_options_);
     return 1;
   }
 
@@ -70,6 +80,8 @@ class RegisteredCommands : public Commands {
   FiguresOptions figures_options_;
   CLI::App* landscape_ = nullptr;
   LandscapeOptions landscape_options_;
+  CLI::App* report_ = nullptr;
+  ReportOptions report_options_;
 };
 
 }  // namespace

@@ -141,9 +141,11 @@ std::optional<Figure> fcc_height_figure(const std::vector<RunOutputs>& runs, con
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunOutputs& r = runs[i];
     if (!r.fcc_vs_height) continue;
-    d << "# block " << block << ": run " << r.name << ". columns: h/d  FCC fraction below h (%)  particles below h\n";
     const std::vector<double> h = r.fcc_vs_height->column("h_d"), fcc = r.fcc_vs_height->column("fcc_fraction_below"),
                               below = r.fcc_vs_height->column("particles_below");
+    // A bed whose every particle touches a wall counts none: nothing to plot.
+    if (std::none_of(below.begin(), below.end(), [](double b) { return b > 0; })) continue;
+    d << "# block " << block << ": run " << r.name << ". columns: h/d  FCC fraction below h (%)  particles below h\n";
     for (std::size_t k = 0; k < h.size(); ++k) {
       if (below[k] > 0) d << num(h[k]) << " " << num(100 * fcc[k]) << " " << num(below[k]) << "\n";
     }

@@ -34,7 +34,7 @@ int figures_command(const FiguresOptions& options) {
     else skipped.push_back(std::string(name) + " (needs " + needs + ")");
   };
   add(eg_figure(runs, size), "eg_vs_n", "timeseries.csv");
-  add(fcc_height_figure(runs, size), "fcc_vs_height", "fcc_vs_height.csv: spheres");
+  add(fcc_height_figure(runs, size), "fcc_vs_height", "fcc_vs_height.csv with particles away from the walls: spheres");
   add(efficiency_figure(runs, size), "efficiency", "efficiency.csv: spheres in the HSP");
   add(defects_figure(runs, size), "defects_vs_nb", "analysis.defect_percent: a known lattice");
   if (figures.empty()) bad_input(where, "the runs hold none of the files the figures are made from");

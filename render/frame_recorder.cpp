@@ -107,10 +107,7 @@ void FrameRecorder::write_frame(const Snapshot& snapshot) {
   // While everything sleeps nothing moves: the frame is the last one again.
   if (frames_ == 0 || !same_state(snapshot, last_snapshot_)) {
     if (!renderer_) renderer_ = std::make_unique<Renderer>();
-    Scene scene = build_scene(snapshot, colors(snapshot), &run_.container);
-    if (run_.spec.particles.shape == ParticleShape::Cube) {
-      scene.die_rounding = run_.spec.particles.rounding_m / run_.spec.particles.edge_m;
-    }
+    const Scene scene = build_scene_for_run(snapshot, colors(snapshot), &run_);
     RenderSettings settings;
     settings.supersample = run_.spec.render.supersample;
     last_png_ = encode_png(renderer_->render(scene, camera_, settings));

@@ -93,42 +93,14 @@ std::string script(const std::string& stem_name, int width, int height, double d
 
 }  // namespace
 
-int landscape_command(const LandscapeOptions& options) {
-  // Inputs first; nothing is written before they are all good.
-  int width = 0, height = 0;
-  parse_size(options.size, "--size", width, height);
-  if (!(options.step_d >= 0.002 && options.step_d <= 0.5)) {
-    bad_input(kWhere, "--step must be 0.002 ... 0.5 diameters (got " + num(options.step_d) + ")");
-  }
-  if (options.fit != "particles" && options.fit != "all") {
-    bad_input(kWhere, "--fit: expected particles or all (got '" + options.fit + "')");
-  }
-  if (options.out.size() < 5 || options.out.substr(options.out.size() - 4) != ".png") {
-    bad_input("-o", "expected a file name ending in .png (got '" + options.out + "')");
-  }
-  const std::string stem = options.out.substr(0, options.out.size() - 4);
-  const std::string stem_name = fs::path(stem).filename().string();
-  const std::string folder = fs::path(options.out).parent_path().empty() ? "." : fs::path(options.out).parent_path().string();
-  for (const std::string& f : {stem + ".png", stem + ".csv", stem + "_minima.csv", stem + "_nodes.csv", stem + ".gp"}) {
-    check_output_file(f, options.force, "-o");
-  }
-  const DumpFrame frame = read_dump_frame(options.dump_path, options.frame);
-  std::string scenario_used;
-  const std::optional<PreparedRun> run = scenario_for_dump(options.dump_path, options.scenario_path, options.sets, &scenario_used);
-  if (!run) bad_input(kWhere, "needs the container: give --scenario (or keep scenario.resolved.toml beside the dump)");
-  if (run->spec.particles.shape != ParticleShape::Sphere) {
-    bad_input(kWhere, "the landscape is for spheres (the scenario has particles.shape = \"cube\")");
-  }
-  if (!run->container.is_convex()) {
-    bad_input(kWhere, "the landscape needs a convex container, whose walls are planes (got container.kind = \"mesh\")");
-  }
-  const double d = run->spec.particles.diameter_m;
-  const Snapshot& bed = frame.snapshot;
+std::string write_landscape_files(const Snapshot& bed, const PreparedRun& run, double step_d, const std::string& fit,
+                                  const std::string& stem, int width, int height) {
+  const double d = run.spec.particles.diameter_m;
 
   // The window: the bed's footprint and a diameter around it, or the container's.
-  const Aabb& box = run->container.bounds_m();
+  const Aabb& box = run.container.bounds_m();
   Eigen::Vector2d lo = box.lo.head<2>(), hi = box.hi.head<2>();
-  if (options.fit == "particles" && !bed.particles.empty()) {
+  if (fit == "particles" && !bed.particles.empty()) {
     lo = Eigen::Vector2d::Constant(1e300);
     hi = -lo;
     for (const ParticleRecord& p : bed.particles) {
@@ -138,10 +110,10 @@ int landscape_command(const LandscapeOptions& options) {
     lo = (lo - Eigen::Vector2d::Constant(1.5 * d)).cwiseMax(box.lo.head<2>());
     hi = (hi + Eigen::Vector2d::Constant(1.5 * d)).cwiseMin(box.hi.head<2>());
   }
-  const RestingHeight heights(bed, run->container, d / 2);
-  const LandscapeGrid grid = sample_landscape(heights, lo, hi, options.step_d * d);
+  const RestingHeight heights(bed, run.container, d / 2);
+  const LandscapeGrid grid = sample_landscape(heights, lo, hi, step_d * d);
   const std::vector<Eigen::Vector3d> minima = landscape_minima(heights, grid, 0.2 * d);
-  const std::vector<Eigen::Vector3d> nodes = next_layer_nodes(bed, *run, heights, d);
+  const std::vector<Eigen::Vector3d> nodes = next_layer_nodes(bed, run, heights, d);
 
   // The grid as CSV, a blank line after each row of constant y (gnuplot's grid format; CSV
   // readers skip blank lines).
@@ -171,12 +143,51 @@ int landscape_command(const LandscapeOptions& options) {
   write_file_atomically(stem + ".csv", csv.str());
   write_file_atomically(stem + "_minima.csv", minima_csv.str());
   write_file_atomically(stem + "_nodes.csv", nodes_csv.str());
-  write_file_atomically(stem + ".gp", script(stem_name, width, height, d, !nodes.empty()));
-  std::printf("landscape of a %.6g m sphere over %zu particles: %d x %d points (step %.3g d), %zu local minima", d,
-              bed.particles.size(), grid.nx, grid.ny, options.step_d, minima.size());
-  if (!nodes.empty()) std::printf(", %d within 0.02 d of the %zu next-layer nodes", on_node, nodes.size());
-  std::printf("\nwrote %s.csv %s_minima.csv %s_nodes.csv %s.gp\n", stem.c_str(), stem.c_str(), stem.c_str(), stem.c_str());
+  write_file_atomically(stem + ".gp", script(fs::path(stem).filename().string(), width, height, d, !nodes.empty()));
+  char line[300];
+  std::snprintf(line, sizeof line, "landscape of a %.6g m sphere over %zu particles: %d x %d points (step %.3g d), %zu local minima",
+                d, bed.particles.size(), grid.nx, grid.ny, step_d, minima.size());
+  std::string summary = line;
+  if (!nodes.empty()) {
+    std::snprintf(line, sizeof line, ", %d within 0.02 d of the %zu next-layer nodes", on_node, nodes.size());
+    summary += line;
+  }
+  return summary;
 
+}
+
+int landscape_command(const LandscapeOptions& options) {
+  // Inputs first; nothing is written before they are all good.
+  int width = 0, height = 0;
+  parse_size(options.size, "--size", width, height);
+  if (!(options.step_d >= 0.002 && options.step_d <= 0.5)) {
+    bad_input(kWhere, "--step must be 0.002 ... 0.5 diameters (got " + num(options.step_d) + ")");
+  }
+  if (options.fit != "particles" && options.fit != "all") {
+    bad_input(kWhere, "--fit: expected particles or all (got '" + options.fit + "')");
+  }
+  if (options.out.size() < 5 || options.out.substr(options.out.size() - 4) != ".png") {
+    bad_input("-o", "expected a file name ending in .png (got '" + options.out + "')");
+  }
+  const std::string stem = options.out.substr(0, options.out.size() - 4);
+  const std::string stem_name = fs::path(stem).filename().string();
+  const std::string folder = fs::path(options.out).parent_path().empty() ? "." : fs::path(options.out).parent_path().string();
+  for (const std::string& f : {stem + ".png", stem + ".csv", stem + "_minima.csv", stem + "_nodes.csv", stem + ".gp"}) {
+    check_output_file(f, options.force, "-o");
+  }
+  const DumpFrame frame = read_dump_frame(options.dump_path, options.frame);
+  std::string scenario_used;
+  const std::optional<PreparedRun> run = scenario_for_dump(options.dump_path, options.scenario_path, options.sets, &scenario_used);
+  if (!run) bad_input(kWhere, "needs the container: give --scenario (or keep scenario.resolved.toml beside the dump)");
+  if (run->spec.particles.shape != ParticleShape::Sphere) {
+    bad_input(kWhere, "the landscape is for spheres (the scenario has particles.shape = \"cube\")");
+  }
+  if (!run->container.is_convex()) {
+    bad_input(kWhere, "the landscape needs a convex container, whose walls are planes (got container.kind = \"mesh\")");
+  }
+  const std::string summary = write_landscape_files(frame.snapshot, *run, options.step_d, options.fit, stem, width, height);
+  std::printf("%s\nwrote %s.csv %s_minima.csv %s_nodes.csv %s.gp\n", summary.c_str(), stem.c_str(), stem.c_str(),
+              stem.c_str(), stem.c_str());
   const std::string gnuplot = find_program("gnuplot");
   if (gnuplot.empty()) {
     std::fprintf(stderr, "packsim landscape: error: gnuplot is not installed (Debian: gnuplot-nox); run gnuplot %s.gp in %s\n",

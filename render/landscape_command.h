@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "io/snapshot.h"
+#include "run/prepare_run.h"
+
 namespace packsim::render {
 
 struct LandscapeOptions {
@@ -22,5 +25,11 @@ struct LandscapeOptions {
 };
 
 int landscape_command(const LandscapeOptions& options);
+
+// Computes the landscape of `bed` (spheres, convex container) and writes STEM.csv,
+// STEM_minima.csv, STEM_nodes.csv and STEM.gp (which draws STEM.png when gnuplot runs it in
+// STEM's folder); returns the one-line summary. `fit`: "particles" or "all".
+std::string write_landscape_files(const Snapshot& bed, const PreparedRun& run, double step_d, const std::string& fit,
+                                  const std::string& stem, int width, int height);
 
 }  // namespace packsim::render

@@ -51,11 +51,8 @@ int render_command(const RenderOptions& options) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  Scene scene = build_scene(frame.snapshot, colors.rgb, run ? &run->container : nullptr, clip,
-                            options.fit == "particles" ? Fit::Particles : Fit::All);
-  if (run && run->spec.particles.shape == ParticleShape::Cube && run->spec.particles.edge_m > 0) {
-    scene.die_rounding = run->spec.particles.rounding_m / run->spec.particles.edge_m;
-  }
+  const Scene scene = build_scene_for_run(frame.snapshot, colors.rgb, run ? &*run : nullptr, clip,
+                                          options.fit == "particles" ? Fit::Particles : Fit::All);
   const Camera camera = frame_camera(view, scene.extent, width, height);
   RenderSettings settings;
   settings.supersample = options.supersample;

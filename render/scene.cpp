@@ -104,4 +104,13 @@ Scene build_scene(const Snapshot& snapshot, const std::vector<Rgb>& colors, cons
   return scene;
 }
 
+Scene build_scene_for_run(const Snapshot& snapshot, const std::vector<Rgb>& colors, const PreparedRun* run,
+                          const std::optional<ClipPlane>& clip, Fit fit) {
+  Scene scene = build_scene(snapshot, colors, run ? &run->container : nullptr, clip, fit);
+  if (run && run->spec.particles.shape == ParticleShape::Cube && run->spec.particles.edge_m > 0) {
+    scene.die_rounding = run->spec.particles.rounding_m / run->spec.particles.edge_m;
+  }
+  return scene;
+}
+
 }  // namespace packsim::render

@@ -12,6 +12,7 @@
 
 #include "geometry/container.h"
 #include "io/snapshot.h"
+#include "run/prepare_run.h"
 #include "render/camera.h"
 #include "render/container_geometry.h"
 #include "render/image.h"
@@ -63,5 +64,9 @@ enum class Fit {
 // framed.
 Scene build_scene(const Snapshot& snapshot, const std::vector<Rgb>& colors, const Container* container,
                   const std::optional<ClipPlane>& clip = std::nullopt, Fit fit = Fit::All);
+
+// build_scene with the run's container (when there is a run) and its die rounding.
+Scene build_scene_for_run(const Snapshot& snapshot, const std::vector<Rgb>& colors, const PreparedRun* run,
+                          const std::optional<ClipPlane>& clip = std::nullopt, Fit fit = Fit::All);
 
 }  // namespace packsim::render
