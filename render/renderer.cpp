@@ -380,7 +380,9 @@ struct Renderer::Impl {
     const Eigen::Matrix4d view = camera.view_matrix() * translation(origin);
     const Eigen::Matrix4d proj = camera.projection_matrix();
     const bool ortho = camera.orthographic;
+    lap("targets");
     upload_scene(scene, origin);
+    lap("upload");
     const bool any_particles = !scene.spheres.empty() || !scene.dice.empty();
 
     // Light frame: an orthographic camera along the key light, around the scene's sphere.
@@ -399,7 +401,9 @@ struct Renderer::Impl {
     light.far_m = 3 * radius;
     const Eigen::Matrix4d light_view = light.view_matrix() * translation(origin);
     const Eigen::Matrix4d light_proj = light.projection_matrix();
-    const int shadow_size = std::max(w, h) > 2048 ? 4096 : 2048;
+    // Sized by the output, not the supersampled image: PCF already softens the edge over
+    // several output pixels, and a 4096^2 map costs 0.1 s more per frame on llvmpipe.
+    const int shadow_size = std::max(output_camera.width_px, output_camera.height_px) > 2048 ? 4096 : 2048;
     const bool shadows = settings.shadows && any_particles;
 
     glDisable(GL_BLEND);
