@@ -1,4 +1,5 @@
 // packsim figures: the data behind each plot, the PNGs' size, and bad input.
+#include "render/gnuplot.h"
 #include "render/figures.h"
 
 #include <filesystem>
@@ -146,7 +147,7 @@ TEST(Figures, DefectsHaveOnePointPerRunAndTheMeanPerBatch) {
 }
 
 TEST(FiguresCommand, WritesPngsOfTheAskedSizeNextToTheirDataAndScripts) {
-  if (!file_exists("/usr/bin/gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  if (find_program("gnuplot").empty()) GTEST_SKIP() << "gnuplot is not installed";
   TempDir dir;
   const std::string a = make_run(dir, "a", 1, 1, 0), b = make_run(dir, "b", 5, 2, 0.2);
   const CommandResult r = run_packsim("figures " + a + " " + b + " -o " + dir.file("fig") + " --size 640x480");
@@ -169,7 +170,7 @@ TEST(FiguresCommand, WritesPngsOfTheAskedSizeNextToTheirDataAndScripts) {
 }
 
 TEST(FiguresCommand, OneRunGoesToItsFiguresFolderAndNothingIsReplacedWithoutForce) {
-  if (!file_exists("/usr/bin/gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  if (find_program("gnuplot").empty()) GTEST_SKIP() << "gnuplot is not installed";
   TempDir dir;
   const std::string a = make_run(dir, "a", 1, 1, 0);
   ASSERT_EQ(run_packsim("figures " + a).exit_status, 0);

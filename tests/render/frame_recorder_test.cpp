@@ -1,5 +1,6 @@
 // The [render] section of a scenario: frames during packsim run, the movie, and no OpenGL
 // without it.
+#include "render/gnuplot.h"
 #include "render/frame_recorder.h"
 
 #include <cmath>
@@ -56,7 +57,7 @@ TEST(FrameRecorder, RunWritesAFrameEveryIntervalAndTheFinalState) {
   char last[32];
   std::snprintf(last, sizeof last, "/%06d.png", n - 1);
   EXPECT_NE(packsim::test::read_text(frames + "/000000.png"), packsim::test::read_text(frames + last));
-  if (file_exists("/usr/bin/ffmpeg")) {
+  if (!find_program("ffmpeg").empty()) {
     ASSERT_TRUE(file_exists(dir.file("run/movie.mp4"))) << r.output;
     const std::string mp4 = packsim::test::read_text(dir.file("run/movie.mp4"));
     ASSERT_GT(mp4.size(), 100u);

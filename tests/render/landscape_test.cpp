@@ -1,5 +1,6 @@
 // The resting-height landscape (paper Fig. 3b): closed-form heights, and on the ideal HSP
 // crystal its minima are the next layer's lattice nodes.
+#include "render/gnuplot.h"
 #include "render/landscape.h"
 
 #include <cmath>
@@ -109,7 +110,9 @@ TEST(LandscapeCommand, IdealCrystalMinimaSitOnTheNextLayerInTheCsv) {
   packsim::test::write_text(dir.file("s.toml"), "[container]\nkind = \"tetra1\"\nedge = 0.1\n[particles]\ndiameter = 0.005\n");
   const CommandResult r = run_packsim("landscape " + dir.file("bed.dump") + " --scenario " + dir.file("s.toml") +
                                       " --size 500x400 -o " + dir.file("l.png"));
-  ASSERT_EQ(r.exit_status, 0) << r.output;
+  // Without gnuplot the CSVs and the script are written and the command says it drew no PNG.
+  const bool gnuplot = !find_program("gnuplot").empty();
+  ASSERT_EQ(r.exit_status, gnuplot ? 0 : 1) << r.output;
   const int next = (n + 1) * (n + 2) / 2;  // Eq. 1
   EXPECT_NE(r.output.find(std::to_string(next) + " local minima, " + std::to_string(next) + " within 0.02 d of the " +
                           std::to_string(next) + " next-layer nodes"),
@@ -128,7 +131,7 @@ TEST(LandscapeCommand, IdealCrystalMinimaSitOnTheNextLayerInTheCsv) {
       EXPECT_GE(g[2], hsp_layer_centre_height_m(kD, n) - 1e-12);
     }
   }
-  if (file_exists("/usr/bin/gnuplot")) {
+  if (gnuplot) {
     int w = 0, h = 0;
     png_size(dir.file("l.png"), w, h);
     EXPECT_EQ(w, 500);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "render/gnuplot.h"
 #include "render/base64.h"
 #include "render/image.h"
 #include "support/test_support.h"
@@ -92,7 +93,7 @@ TEST(ReportCommand, PageParsesEmbedsItsImagesAndNamesTheNumbers) {
     ++images;
   }
   EXPECT_GE(images, 4);  // renders
-  if (file_exists("/usr/bin/gnuplot")) {
+  if (!find_program("gnuplot").empty()) {
     // E_g, e(n) and the landscape: 6 spheres all touch a wall, so no FCC-height plot.
     EXPECT_GE(images, 7);
   }
