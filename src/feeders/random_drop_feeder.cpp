@@ -42,6 +42,10 @@ double particle_mass_kg(const ParticlesSpec& p, const MaterialSpec& m) {
   return m.density_kg_per_m3 * volume;
 }
 
+double bounding_radius_m(const ParticlesSpec& p) {
+  return p.shape == ParticleShape::Sphere ? 0.5 * p.diameter_m : 0.5 * std::sqrt(3.0) * p.edge_m;
+}
+
 ContactMaterial contact_material(const MaterialSpec& m) {
   ContactMaterial c;
   c.friction = m.friction;
@@ -54,9 +58,7 @@ ContactMaterial contact_material(const MaterialSpec& m) {
 
 RandomDropFeeder::RandomDropFeeder(const ScenarioSpec& spec, const Container& container)
     : spec_(spec), container_(container), rng_(spec.seed) {
-  const ParticlesSpec& p = spec.particles;
-  bounding_radius_m_ =
-      p.shape == ParticleShape::Sphere ? 0.5 * p.diameter_m : 0.5 * std::sqrt(3.0) * p.edge_m;
+  bounding_radius_m_ = packsim::bounding_radius_m(spec.particles);
   for (const MaterialSpec& m : spec.materials) material_weights_.push_back(m.fraction);
 }
 

@@ -34,6 +34,9 @@ class RandomDropFeeder : public Feeder {
   std::vector<double> material_weights_;
 };
 
+// Radius of the sphere that bounds one particle: the sphere itself, or a cube's circumsphere.
+double bounding_radius_m(const ParticlesSpec& particles);
+
 // Mass of one particle of the given material (a rounded cube's exact volume).
 double particle_mass_kg(const ParticlesSpec& particles, const MaterialSpec& material);
 ContactMaterial contact_material(const MaterialSpec& material);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "feeders/random_drop_feeder.h"
 #include "geometry/container_factory.h"
 #include "geometry/geometry_error.h"
 #include "scenario/validate.h"
@@ -19,10 +20,6 @@ std::string fmt(double v) {
   s.precision(6);
   s << v;
   return s.str();
-}
-
-double bounding_radius_m(const ParticlesSpec& p) {
-  return p.shape == ParticleShape::Sphere ? 0.5 * p.diameter_m : 0.5 * std::sqrt(3.0) * p.edge_m;
 }
 
 // Defaults that scale with the particle size d (documented in scenarios/README.md).

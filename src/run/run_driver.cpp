@@ -143,13 +143,14 @@ class Loop {
       if ((loop_count_++ & 255) == 0) report_progress(t_end);
 
       const bool all_fed = !feeding;
-      if (spec_.stop.when == StopWhen::Settled && all_fed && world_.all_asleep()) break;
+      const bool asleep = world_.all_asleep();  // one O(N) scan per iteration
+      if (spec_.stop.when == StopWhen::Settled && all_fed && asleep) break;
       if (t_ >= t_end - half_step) {
         status = spec_.stop.when == StopWhen::Time ? RunStatus::TimeReached : RunStatus::TimeLimit;
         break;
       }
       // Idle: nothing moves and no effect depends on time, so jump to the next event.
-      if (world_.all_asleep()) {
+      if (asleep) {
         if (spec_.solver.freeze) freezer_.update(world_, t_, /*force=*/true);
         const double next = std::min({feeding ? next_feed : kNever, next_sample, next_frame, next_render, t_end});
         if (next > t_) {
