@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_analysis analysis_bench.cpp)
 target_link_libraries(bench_analysis PRIVATE packsim_core benchmark::benchmark)
 target_include_directories(bench_analysis PRIVATE ${VORO_INCLUDE_DIR})
+
+# Wall time per dropped particle as the bed grows (docs/performance.md); needs CLI11 only.
+add_executable(bench_scale scale_bench.cpp)
+target_link_libraries(bench_scale PRIVATE packsim_core packsim_sim_float CLI11::CLI11)

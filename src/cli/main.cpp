@@ -64,11 +64,21 @@ int main(int argc, char** argv) {
   packsim::RunOptions run_options;
   std::vector<std::string> sets;
   CLI::App* run = app.add_subcommand("run", "Run a scenario and write its run directory.");
-  run->add_option("scenario", run_options.scenario_path, "Scenario file (TOML)")->required();
-  run->add_option("--out,-o", run_options.out,
+  CLI::Option* scenario_option = run->add_option("scenario", run_options.scenario_path, "Scenario file (TOML)");
+  CLI::Option* out_option = run->add_option("--out,-o", run_options.out,
                   "Run directory (default: runs/<scenario name>, or .2, .3, ... when taken)");
-  run->add_option("--set", sets, "Override a scenario key: --set feed.batch=5 (repeatable)");
-  run->add_flag("--force", run_options.force, "Replace an existing run directory written by packsim");
+  CLI::Option* set_option = run->add_option("--set", sets, "Override a scenario key: --set feed.batch=5 (repeatable)");
+  CLI::Option* force_option = run->add_flag("--force", run_options.force, "Replace an existing run directory written by packsim");
+  CLI::Option* resume_option = run->add_option(
+      "--resume", run_options.resume_dir,
+      "Continue the run in this directory from its last checkpoint (output.checkpoint_every); "
+      "it ends exactly as the run would have without the stop");
+  resume_option->excludes(scenario_option)->excludes(out_option)->excludes(set_option)->excludes(force_option);
+  run->callback([&] {
+    if (!run_options.resume_dir && run_options.scenario_path.empty()) {
+      throw CLI::RequiredError("scenario (or --resume RUN_DIR)");
+    }
+  });
 
   std::string validate_path;
   std::vector<std::string> validate_sets;
@@ -98,6 +108,7 @@ int main(int argc, char** argv) {
 
   try {
     if (run->parsed()) {
+      if (run_options.resume_dir) run_options.scenario_path = *run_options.resume_dir + "/scenario.resolved.toml";
       run_options.overrides = parse_overrides(sets);
       packsim::ScenarioSpec spec = packsim::read_scenario(run_options.scenario_path, run_options.overrides);
       const char* wanted = packsim::to_string(spec.solver.precision);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 namespace packsim {
 
@@ -152,6 +154,18 @@ std::vector<BodySpec> RandomDropFeeder::next_batch(int count, const FeedContext&
     }
   }
   return batch;
+}
+
+std::string RandomDropFeeder::save_state() const {
+  std::ostringstream out;
+  out << rng_;
+  return out.str();
+}
+
+void RandomDropFeeder::restore_state(const std::string& state) {
+  std::istringstream in(state);
+  in >> rng_;
+  if (!in) throw std::runtime_error("checkpoint: cannot read the feeder's random state");
 }
 
 }  // namespace packsim

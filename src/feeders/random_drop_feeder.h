@@ -5,6 +5,7 @@
 #pragma once
 
 #include <random>
+#include <string>
 
 #include "feeders/feeder.h"
 #include "geometry/container.h"
@@ -22,6 +23,9 @@ class RandomDropFeeder : public Feeder {
   double release_height_m(const FeedContext& context) const;
   // Radius of the sphere that bounds one particle (a cube's circumscribed sphere).
   double bounding_radius_m() const { return bounding_radius_m_; }
+  // Checkpoints: the random generator's state as text, and back.
+  std::string save_state() const;
+  void restore_state(const std::string& state);
 
  private:
   BodySpec make_body(const Eigen::Vector3d& position);

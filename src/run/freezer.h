@@ -1,49 +1,62 @@
-// Freezer: keeps the work of a growing pile where things move. A sleeping body with no awake
-// body within `freeze_distance` is frozen (World::freeze: a static collider that joins no
-// island); a frozen body with a moving body (awake and faster than `moving_speed`) within
-// `thaw_distance` is thawed before the next step. A thawed body starts at rest, so it thaws
-// its own neighbours only once it is set moving: no cascade through a resting pile. Without it, every new contact on a pile that is one connected island wakes the whole
-// island, and the cost per dropped particle grows with the bed (docs/physics.md).
+// Freezer: keeps the work of a growing pile where things move. A body is *settled* once it
+// has stayed below the sleeping thresholds (linear and angular) for `settle_time`, or Bullet
+// has put it to sleep. A settled body with no unsettled body within `freeze_distance` is
+// frozen (World::freeze: a static collider that joins no island); a frozen body with a
+// moving body (faster than `moving_speed`) within `thaw_distance` is thawed before the next
+// step. A thawed body starts at rest, so it thaws its own neighbours only once it is set
+// moving: no cascade through a resting pile.
+//
+// Why per body and not per Bullet island: Bullet sleeps an island only when all of it is
+// still, and one rolling sphere keeps every body it ever thawed awake with it. Freezing the
+// still part of the island at once keeps the awake set to the neighbourhood of what moves,
+// so the cost per dropped particle stays flat as the pile grows (docs/performance.md).
+// Every scan here walks World::dynamic_bodies() or a grid query, never the whole pile.
 #pragma once
 
 #include <cstdint>
-#include <unordered_map>
+#include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "run/spatial_hash.h"
 #include "sim/world.h"
 
 namespace packsim {
 
 struct FreezeSettings {
-  double freeze_distance_m = 0.015;  // no awake centre closer than this -> may freeze
-  double thaw_distance_m = 0.01;     // an awake centre closer than this -> thaw
-  double interval_s = 0.05;          // how often sleeping bodies are considered for freezing
-  double moving_speed_m_per_s = 0.015;  // an awake body slower than this thaws nothing
+  double freeze_distance_m = 0.015;   // no unsettled centre closer than this -> may freeze
+  double thaw_distance_m = 0.006;     // a moving centre closer than this ...
+  double lookahead_s = 0.001;         // ... plus its speed times this (one step) -> thaw
+  double interval_s = 0.05;           // how often settled bodies are considered for freezing
+  double moving_speed_m_per_s = 0.015;  // a body slower than this thaws nothing
+  double settle_linear_m_per_s = 0.015;  // settled: slower than this ...
+  double settle_angular_rad_per_s = 6.0;  // ... and turning slower than this ...
+  double settle_time_s = 0.1;             // ... for this long
 };
 
 class Freezer {
  public:
   explicit Freezer(const FreezeSettings& settings);
-  // After every step: thaw what awake bodies approach. Every interval (and whenever `force`):
-  // freeze sleeping bodies far from every awake one.
+  // After every step: thaw what moving bodies approach. Every interval (and whenever
+  // `force`): freeze settled bodies far from every unsettled one.
   void update(World& world, double t_s, bool force = false);
+  // Checkpoints (World::save_state): the settling clocks, the next freeze pass and the counts.
+  // restore_state() also re-files the world's frozen bodies, in id order.
+  std::string save_state() const;
+  void restore_state(const std::string& state, const World& world);
   std::int64_t freezes() const { return freezes_; }
   std::int64_t thaws() const { return thaws_; }
 
  private:
-  // Uniform grid of frozen body ids; cell edge = thaw distance, so a thaw query reads 27 cells.
-  std::int64_t cell_key(const Eigen::Vector3d& p) const;
-  void insert_frozen(int id, const Eigen::Vector3d& p);
-  void erase_frozen(int id, const Eigen::Vector3d& p);
-  void thaw_near(World& world, const std::vector<int>& awake);
-  void freeze_far(World& world, const std::vector<int>& awake);
+  void track_settling(const World& world, double t_s);
+  void thaw_near_moving(World& world);
+  void freeze_far_from_unsettled(World& world);
 
   FreezeSettings settings_;
   double next_freeze_s_ = 0.0;
-  std::unordered_map<std::int64_t, std::vector<int>> frozen_cells_;
-  std::vector<int> awake_, moving_;  // scratch
+  SpatialHash frozen_;            // cell = thaw distance
+  SpatialHash unsettled_;         // cell = freeze distance; rebuilt at each freeze pass
+  std::vector<double> still_since_s_;  // per body id: when it last became still, NaN if moving
+  std::vector<int> settled_, unsettled_ids_, moving_;  // scratch, filled by track_settling
   std::int64_t freezes_ = 0, thaws_ = 0;
 };
 

@@ -9,6 +9,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "analysis/packing_analysis.h"
 #include "run/prepare_run.h"
 #include "run/progress_line.h"
@@ -16,6 +18,7 @@
 #include "run/run_driver.h"
 #include "io/atomic_file.h"
 #include "io/lammps_dump.h"
+#include "run/checkpoint_file.h"
 #include "run/run_writer.h"
 #include "scenario/scenario_writer.h"
 
@@ -114,31 +117,72 @@ int validate_command(ScenarioSpec spec) {
   return kExitOk;
 }
 
+namespace {
+
+// The checkpoint of RUN_DIR, after the checks that make resuming it safe.
+CheckpointFile checkpoint_to_resume(const std::string& dir, const ScenarioSpec& spec) {
+  const std::string summary_path = dir + "/summary.json";
+  if (std::filesystem::exists(summary_path)) {
+    std::ifstream in(summary_path);
+    const nlohmann::json summary = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    const std::string status = summary.is_object() ? summary.value("status", "") : "";
+    if (status != to_string(RunStatus::Interrupted)) {
+      bad_input(summary_path, "", "'" + dir + "' holds a finished run (status \"" + status + "\"): nothing to resume");
+    }
+  }
+  CheckpointFile c;
+  try {
+    c = read_checkpoint(dir);
+  } catch (const std::runtime_error& e) {
+    bad_input(checkpoint_path(dir), "", e.what());
+  }
+  if (c.program_version != PACKSIM_VERSION) {
+    bad_input(checkpoint_path(dir), "", "the checkpoint was written by packsim " + c.program_version +
+                                            "; this is packsim " + PACKSIM_VERSION + ", which may not continue it exactly");
+  }
+  const std::string precision = spec.solver.precision == Precision::Double ? "double" : "float";
+  if (c.bullet_precision != precision) {
+    bad_input(checkpoint_path(dir), "solver.precision", "the checkpoint was written with " + c.bullet_precision +
+                                                            " Bullet but the scenario asks for " + precision);
+  }
+  return c;
+}
+
+}  // namespace
+
 int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<bool>& interrupt) {
   // Everything that can fail on the input fails here, before anything is written.
   const PreparedRun run = prepare_run(std::move(spec));
-  const std::string dir = choose_run_directory(options.out, options.scenario_path, options.force);
+  const bool resuming = options.resume_dir.has_value();
+  const std::string dir = resuming ? *options.resume_dir : choose_run_directory(options.out, options.scenario_path, options.force);
+  const std::optional<CheckpointFile> checkpoint =
+      resuming ? std::optional<CheckpointFile>(checkpoint_to_resume(dir, run.spec)) : std::nullopt;
   const std::string resolved = write_resolved_toml(run.spec);
   const std::unique_ptr<RunExtension> extension = options.extension ? options.extension(run, dir) : nullptr;
-  create_run_directory(dir, options.force);
+  if (!resuming) create_run_directory(dir, options.force);
 
-  const auto start = std::chrono::steady_clock::now();
-  RunWriter writer(dir, run.spec, resolved);
+  RunWriter writer(dir, run.spec, resolved, checkpoint ? &*checkpoint : nullptr);
   ProgressLine progress;
   ObserverList observers;
   observers.add(&writer);
   observers.add(&progress);
   if (extension) observers.add(extension.get());
-  const RunResult result = run_simulation(run, observers, &interrupt);
+  if (checkpoint) {
+    std::printf("resuming %s from its checkpoint (written after %.6g s of wall time)\n", dir.c_str(),
+                checkpoint->wall_seconds);
+  }
+  const RunResult result = run_simulation(run, observers, &interrupt, checkpoint ? &checkpoint->state : nullptr);
   progress.finish();
 
   RunInfo info;
   info.resolved_toml = resolved;
-  info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  info.wall_seconds = writer.wall_seconds();
   info.exit_status = result.status == RunStatus::Interrupted ? kExitInterrupted : kExitOk;
   const PackingAnalysis analysis = analyze_packing(result.final_snapshot, run.spec, run.container);
   writer.finish(result, info, analysis);
   if (extension) extension->finish(result);
+  // A finished run has nothing to resume; an interrupted one keeps its checkpoint.
+  if (result.status != RunStatus::Interrupted) std::filesystem::remove(checkpoint_path(dir));
 
   if (result.status == RunStatus::Interrupted) {
     std::fprintf(stderr, "interrupted at t = %.6g s: wrote a consistent packing.dump of the %d particles fed so far\n",

@@ -39,6 +39,9 @@ struct RunOptions {
   std::vector<Override> overrides;
   bool force = false;
   RunExtensionFactory extension;  // may be empty
+  // packsim run --resume RUN_DIR: continue the run in RUN_DIR from its checkpoint.txt; the
+  // scenario is RUN_DIR/scenario.resolved.toml (scenario_path names it).
+  std::optional<std::string> resume_dir;
 };
 
 // Runs a scenario (already read into `spec`) into its run directory; prints the closing

@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
 
 #include "feeders/random_drop_feeder.h"
+#include "io/exact_text.h"
 #include "run/freezer.h"
 
 namespace packsim {
@@ -80,10 +85,82 @@ FreezeSettings freeze_settings(const ScenarioSpec& spec) {
   FreezeSettings f;
   f.freeze_distance_m = spec.solver.freeze_distance_m.value();
   f.thaw_distance_m = spec.solver.thaw_distance_m.value();
+  f.lookahead_s = spec.solver.timestep_s;
   f.interval_s = spec.solver.freeze_interval_s;
-  // Moving means faster than a body may be and still fall asleep.
+  // Moving means faster than a body may be and still fall asleep; settled means below the
+  // sleeping thresholds for the sleeping time, whether or not Bullet sleeps the body.
   f.moving_speed_m_per_s = spec.solver.sleep_linear_m_per_s.value();
+  f.settle_linear_m_per_s = spec.solver.sleep_linear_m_per_s.value();
+  f.settle_angular_rad_per_s = spec.solver.sleep_angular_rad_per_s.value();
+  f.settle_time_s = spec.solver.sleep_time_s;
   return f;
+}
+
+// Everything the time loop carries from one iteration to the next besides the World, the
+// feeder's random state and the freezer: what a checkpoint must hold.
+struct LoopState {
+  double t_s = 0, skipped_s = 0, rest_elapsed_s = 0;
+  double next_feed_s = 0, next_sample_s = 0, next_frame_s = 0, next_render_s = 0;
+  std::int64_t steps = 0;
+  std::uint64_t loop_count = 0;
+  int batches = 0;
+  int render_frames = 0;
+  int checkpoint_batches = -1;  // batches fed at the last checkpoint pass
+  bool feeding = true;
+  bool container_full = false;
+
+  std::string save() const {
+    ExactWriter out;
+    out.word("loop").real(t_s).real(skipped_s).real(rest_elapsed_s).real(next_feed_s).real(next_sample_s);
+    out.real(next_frame_s).real(next_render_s).integer(steps).integer(std::int64_t(loop_count)).integer(batches);
+    out.integer(render_frames).integer(checkpoint_batches).integer(feeding).integer(container_full).newline();
+    return out.str();
+  }
+  void load(const std::string& text) {
+    ExactReader in(text);
+    in.expect("loop");
+    t_s = in.real();
+    skipped_s = in.real();
+    rest_elapsed_s = in.real();
+    next_feed_s = in.real();
+    next_sample_s = in.real();
+    next_frame_s = in.real();
+    next_render_s = in.real();
+    steps = in.integer();
+    loop_count = std::uint64_t(in.integer());
+    batches = int(in.integer());
+    render_frames = int(in.integer());
+    checkpoint_batches = int(in.integer());
+    feeding = in.integer() != 0;
+    container_full = in.integer() != 0;
+  }
+};
+
+// A checkpoint is named sections of text, each "section NAME BYTES" and then the bytes.
+std::string join_sections(const std::vector<std::pair<std::string, std::string>>& sections) {
+  std::string out = "packsim-state 1\n";
+  for (const auto& [name, text] : sections) out += "section " + name + " " + std::to_string(text.size()) + "\n" + text + "\n";
+  return out;
+}
+
+std::map<std::string, std::string> split_sections(const std::string& text) {
+  std::map<std::string, std::string> sections;
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != "packsim-state 1") throw std::runtime_error("checkpoint: not a packsim state");
+  std::string tag, name;
+  size_t bytes = 0;
+  while (in >> tag >> name >> bytes) {
+    if (tag != "section") throw std::runtime_error("checkpoint: expected 'section', found '" + tag + "'");
+    in.get();  // the newline after the header
+    std::string body(bytes, '\0');
+    if (!in.read(body.data(), std::streamsize(bytes))) throw std::runtime_error("checkpoint: section '" + name + "' is cut short");
+    sections[name] = std::move(body);
+  }
+  for (const char* needed : {"loop", "feeder", "freezer", "world"}) {
+    if (!sections.count(needed)) throw std::runtime_error(std::string("checkpoint: no '") + needed + "' section");
+  }
+  return sections;
 }
 
 class Loop {
@@ -103,19 +180,23 @@ class Loop {
     } else {
       world_.add_wall_mesh(container_.wall_mesh(), wall_material(spec_.container));
     }
+    s_.next_frame_s = spec_.output.trajectory_interval_s > 0 ? 0.0 : kNever;
+    s_.next_render_s = spec_.render.interval_s.value_or(0.0) > 0 ? 0.0 : kNever;
+  }
+
+  // Continues from a checkpoint instead of from an empty container.
+  void resume(const std::string& state) {
+    restore(state);
+    observer_.on_resume(s_.render_frames);
   }
 
   RunResult run() {
     const double t_end = spec_.stop.time_s.value();
     const double ts_every = spec_.output.timeseries_interval_s;
     const double frame_every = spec_.output.trajectory_interval_s;
-    const double half_step = 0.5 * dt_;
-    double next_feed = 0.0, next_sample = 0.0;
-    double next_frame = frame_every > 0 ? 0.0 : kNever;
     const double render_every = spec_.render.interval_s.value_or(0.0);
-    double next_render = render_every > 0 ? 0.0 : kNever;
-    double rest_elapsed = 0.0;
-    bool feeding = true;
+    const int checkpoint_every = spec_.output.checkpoint_every;
+    const double half_step = 0.5 * dt_;
     RunStatus status = RunStatus::Settled;
 
     while (true) {
@@ -124,61 +205,68 @@ class Loop {
         break;
       }
       // Events due at this time: feed first, so samples and frames show the new batch.
-      if (feeding && t_ >= next_feed - half_step) {
-        feeding = feed_batch();
-        next_feed += spec_.feed.interval_s;
+      if (s_.feeding && s_.t_s >= s_.next_feed_s - half_step) {
+        if (checkpoint_every > 0 && s_.batches > 0 && s_.batches % checkpoint_every == 0 &&
+            s_.batches != s_.checkpoint_batches) {
+          checkpoint_pass();
+        }
+        s_.feeding = feed_batch();
+        s_.next_feed_s += spec_.feed.interval_s;
       }
-      if (t_ >= next_sample - half_step) {
+      if (s_.t_s >= s_.next_sample_s - half_step) {
         sample();
-        next_sample += ts_every;
+        s_.next_sample_s += ts_every;
       }
-      if (t_ >= next_frame - half_step) {
-        observer_.on_frame(take_snapshot(world_, container_, steps_, t_));
-        next_frame += frame_every;
+      if (s_.t_s >= s_.next_frame_s - half_step) {
+        observer_.on_frame(take_snapshot(world_, container_, s_.steps, s_.t_s));
+        s_.next_frame_s += frame_every;
       }
-      if (t_ >= next_render - half_step) {
-        observer_.on_render_frame(take_snapshot(world_, container_, steps_, t_));
-        next_render += render_every;
+      if (s_.t_s >= s_.next_render_s - half_step) {
+        observer_.on_render_frame(take_snapshot(world_, container_, s_.steps, s_.t_s));
+        ++s_.render_frames;
+        s_.next_render_s += render_every;
       }
-      if ((loop_count_++ & 255) == 0) report_progress(t_end);
+      if ((s_.loop_count++ & 255) == 0) report_progress(t_end);
 
-      const bool all_fed = !feeding;
-      const bool asleep = world_.all_asleep();  // one O(N) scan per iteration
+      const bool all_fed = !s_.feeding;
+      const bool asleep = world_.all_asleep();  // scans the bodies that are not frozen
       if (spec_.stop.when == StopWhen::Settled && all_fed && asleep) break;
-      if (t_ >= t_end - half_step) {
+      if (s_.t_s >= t_end - half_step) {
         status = spec_.stop.when == StopWhen::Time ? RunStatus::TimeReached : RunStatus::TimeLimit;
         break;
       }
       // Idle: nothing moves and no effect depends on time, so jump to the next event.
       if (asleep) {
-        if (spec_.solver.freeze) freezer_.update(world_, t_, /*force=*/true);
-        const double next = std::min({feeding ? next_feed : kNever, next_sample, next_frame, next_render, t_end});
-        if (next > t_) {
-          skipped_ += next - t_;
-          t_ = next;
+        if (spec_.solver.freeze) freezer_.update(world_, s_.t_s, /*force=*/true);
+        const double next = std::min({s_.feeding ? s_.next_feed_s : kNever, s_.next_sample_s, s_.next_frame_s,
+                                      s_.next_render_s, t_end});
+        if (next > s_.t_s) {
+          s_.skipped_s += next - s_.t_s;
+          s_.t_s = next;
           continue;
         }
       }
       world_.step();
-      ++steps_;
-      t_ += dt_;
-      if (spec_.solver.freeze) freezer_.update(world_, t_);
+      ++s_.steps;
+      s_.t_s += dt_;
+      if (spec_.solver.freeze) freezer_.update(world_, s_.t_s);
       if (spec_.stop.when == StopWhen::Settled && all_fed) {
-        rest_elapsed = world_.max_speed_m_per_s() < spec_.stop.rest_speed_m_per_s.value() ? rest_elapsed + dt_ : 0.0;
-        if (rest_elapsed >= spec_.stop.rest_time_s - half_step) break;
+        s_.rest_elapsed_s =
+            world_.max_speed_m_per_s() < spec_.stop.rest_speed_m_per_s.value() ? s_.rest_elapsed_s + dt_ : 0.0;
+        if (s_.rest_elapsed_s >= spec_.stop.rest_time_s - half_step) break;
       }
     }
-    if (status == RunStatus::Settled && container_full_) status = RunStatus::ContainerFull;
+    if (status == RunStatus::Settled && s_.container_full) status = RunStatus::ContainerFull;
     sample();  // the final state always ends the series
 
     RunResult r;
     r.status = status;
-    r.simulated_s = t_;
-    r.skipped_s = skipped_;
-    r.steps = steps_;
+    r.simulated_s = s_.t_s;
+    r.skipped_s = s_.skipped_s;
+    r.steps = s_.steps;
     r.particles = world_.body_count();
-    r.batches = batches_;
-    r.final_snapshot = take_snapshot(world_, container_, steps_, t_);
+    r.batches = s_.batches;
+    r.final_snapshot = take_snapshot(world_, container_, s_.steps, s_.t_s);
     r.effects = world_.active_effects();
     r.solver = world_.solver_counters();
     r.freezes = freezer_.freezes();
@@ -188,6 +276,25 @@ class Loop {
 
  private:
   static constexpr double kNever = std::numeric_limits<double>::infinity();
+
+  // The run goes on from its own saved state, exactly as a run resumed from the file would.
+  void checkpoint_pass() {
+    s_.checkpoint_batches = s_.batches;
+    const std::string state = join_sections({{"loop", s_.save()},
+                                             {"feeder", feeder_.save_state()},
+                                             {"freezer", freezer_.save_state()},
+                                             {"world", world_.save_state()}});
+    restore(state);
+    observer_.on_checkpoint(state);
+  }
+
+  void restore(const std::string& state) {
+    const std::map<std::string, std::string> sections = split_sections(state);
+    s_.load(sections.at("loop"));
+    feeder_.restore_state(sections.at("feeder"));
+    world_.restore_state(sections.at("world"));
+    freezer_.restore_state(sections.at("freezer"), world_);
+  }
 
   // Adds the next batch; false when feeding is over (all fed, or the container is full).
   bool feed_batch() {
@@ -200,36 +307,36 @@ class Loop {
     }
     const std::vector<BodySpec> batch = feeder_.next_batch(std::min(remaining, spec_.feed.batch), context);
     if (batch.empty()) {
-      container_full_ = true;
+      s_.container_full = true;
       return false;
     }
     for (const BodySpec& b : batch) world_.add_body(b);
-    ++batches_;
+    ++s_.batches;
     return world_.body_count() < spec_.particles.count;
   }
 
   void sample() {
     TimeseriesRow row;
-    row.t_s = t_;
+    row.t_s = s_.t_s;
     row.particles = world_.body_count();
     row.kinetic_energy_j = world_.kinetic_energy_j();
     row.max_speed_m_per_s = world_.max_speed_m_per_s();
     const double z0 = container_.bounds_m().lo.z();
-    for (BodyId id = 0; id < world_.body_count(); ++id) row.eg += (world_.state(id).position_m.z() - z0) / size_m_;
+    for (BodyId id = 0; id < world_.body_count(); ++id) row.eg += (world_.position_m(id).z() - z0) / size_m_;
     row.awake = world_.awake_count();
-    row.steps = steps_;
+    row.steps = s_.steps;
     observer_.on_sample(row);
   }
 
   void report_progress(double t_end) {
     RunProgress p;
-    p.t_s = t_;
+    p.t_s = s_.t_s;
     p.t_end_s = t_end;
     p.fed = world_.body_count();
     p.total = spec_.particles.count;
     p.awake = world_.awake_count();
-    p.steps = steps_;
-    p.skipped_s = skipped_;
+    p.steps = s_.steps;
+    p.skipped_s = s_.skipped_s;
     observer_.on_progress(p);
   }
 
@@ -242,18 +349,16 @@ class Loop {
   Freezer freezer_;
   const double dt_;
   const double size_m_;
-  double t_ = 0.0;
-  double skipped_ = 0.0;
-  std::int64_t steps_ = 0;
-  int batches_ = 0;
-  std::uint64_t loop_count_ = 0;
-  bool container_full_ = false;
+  LoopState s_;
 };
 
 }  // namespace
 
-RunResult run_simulation(const PreparedRun& run, RunObserver& observer, const std::atomic<bool>* interrupt) {
-  return Loop(run, observer, interrupt).run();
+RunResult run_simulation(const PreparedRun& run, RunObserver& observer, const std::atomic<bool>* interrupt,
+                         const std::string* resume_state) {
+  Loop loop(run, observer, interrupt);
+  if (resume_state) loop.resume(*resume_state);
+  return loop.run();
 }
 
 }  // namespace packsim

@@ -41,6 +41,11 @@ class RunObserver {
   // Every render.interval of simulated time when the scenario sets it (render/frame_recorder.h).
   virtual void on_render_frame(const Snapshot&) {}
   virtual void on_progress(const RunProgress&) {}
+  // At every checkpoint pass (output.checkpoint_every batches): the complete state of the
+  // run as text, from which run_simulation(..., resume_state) continues exactly.
+  virtual void on_checkpoint(const std::string& state) {}
+  // A resumed run starts; `render_frames` on_render_frame calls were made before the checkpoint.
+  virtual void on_resume(int render_frames) {}
 };
 
 enum class RunStatus { Settled, TimeReached, TimeLimit, Interrupted, ContainerFull };
@@ -63,8 +68,11 @@ struct RunResult {
 // mass unit the mass of one particle of the first material.
 WorldSettings world_settings(const ScenarioSpec& spec);
 
+// With `resume_state` (a text from on_checkpoint), continues from that checkpoint; the result
+// is then identical to that of the run that wrote it, had it not been stopped.
 RunResult run_simulation(const PreparedRun& run, RunObserver& observer,
-                         const std::atomic<bool>* interrupt = nullptr);
+                         const std::atomic<bool>* interrupt = nullptr,
+                         const std::string* resume_state = nullptr);
 
 // The current state of every body as a Snapshot.
 Snapshot take_snapshot(const World& world, const Container& container, std::int64_t step, double t_s);

@@ -1,6 +1,8 @@
 #include "run/run_writer.h"
 
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,20 +14,61 @@ namespace packsim {
 
 namespace {
 
-std::ofstream open_for_append(const std::string& path) {
+std::ofstream open_new(const std::string& path) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  return f;
+}
+
+// Cuts `path` back to `bytes` (what it held at the checkpoint) and opens it for appending.
+std::ofstream reopen_at(const std::string& path, std::int64_t bytes) {
+  std::error_code ec;
+  std::filesystem::resize_file(path, std::uintmax_t(bytes), ec);
+  if (ec) throw std::runtime_error("cannot resume '" + path + "': " + ec.message());
+  std::ofstream f(path, std::ios::binary | std::ios::app);
   if (!f) throw std::runtime_error("cannot write '" + path + "'");
   return f;
 }
 
 }  // namespace
 
-RunWriter::RunWriter(std::string dir, const ScenarioSpec& spec, const std::string& resolved_toml)
+RunWriter::RunWriter(std::string dir, const ScenarioSpec& spec, const std::string& resolved_toml,
+                     const CheckpointFile* resume)
     : dir_(std::move(dir)), spec_(spec) {
+  if (resume) {
+    prior_wall_s_ = last_checkpoint_wall_s_ = resume->wall_seconds;
+    timeseries_bytes_ = resume->timeseries_bytes;
+    trajectory_bytes_ = resume->trajectory_bytes;
+    timeseries_ = reopen_at(dir_ + "/timeseries.csv", resume->timeseries_bytes);
+    if (spec.output.trajectory_interval_s > 0) trajectory_ = reopen_at(dir_ + "/trajectory.dump", resume->trajectory_bytes);
+    return;
+  }
   write_file_atomically(dir_ + "/scenario.resolved.toml", resolved_toml);
-  timeseries_ = open_for_append(dir_ + "/timeseries.csv");
-  timeseries_ << "t_s,particles,kinetic_energy_j,max_speed_m_per_s,eg,awake,steps\n";
-  if (spec.output.trajectory_interval_s > 0) trajectory_ = open_for_append(dir_ + "/trajectory.dump");
+  timeseries_ = open_new(dir_ + "/timeseries.csv");
+  const std::string header = "t_s,particles,kinetic_energy_j,max_speed_m_per_s,eg,awake,steps\n";
+  timeseries_ << header;
+  timeseries_bytes_ = std::int64_t(header.size());
+  if (spec.output.trajectory_interval_s > 0) trajectory_ = open_new(dir_ + "/trajectory.dump");
+}
+
+double RunWriter::wall_seconds() const {
+  return prior_wall_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void RunWriter::on_checkpoint(const std::string& state) {
+  const double wall = wall_seconds();
+  if (wall - last_checkpoint_wall_s_ < spec_.output.checkpoint_interval_s) return;
+  timeseries_.flush();
+  if (trajectory_.is_open()) trajectory_.flush();
+  CheckpointFile c;
+  c.program_version = PACKSIM_VERSION;
+  c.bullet_precision = spec_.solver.precision == Precision::Double ? "double" : "float";
+  c.timeseries_bytes = timeseries_bytes_;
+  c.trajectory_bytes = trajectory_bytes_;
+  c.wall_seconds = wall;
+  c.state = state;
+  write_checkpoint(dir_, c);
+  last_checkpoint_wall_s_ = wall;
 }
 
 void RunWriter::on_sample(const TimeseriesRow& r) {
@@ -33,13 +76,16 @@ void RunWriter::on_sample(const TimeseriesRow& r) {
   std::snprintf(line, sizeof line, "%.9g,%d,%.9g,%.9g,%.9g,%d,%lld\n", r.t_s, r.particles,
                 r.kinetic_energy_j, r.max_speed_m_per_s, r.eg, r.awake, static_cast<long long>(r.steps));
   timeseries_ << line << std::flush;
+  timeseries_bytes_ += std::int64_t(std::strlen(line));
 }
 
 void RunWriter::on_frame(const Snapshot& snapshot) {
   // A frame is formatted whole and written in one go, so a killed run leaves whole frames.
   std::ostringstream frame;
   write_lammps_frame(frame, snapshot);
-  trajectory_ << frame.str() << std::flush;
+  const std::string text = frame.str();
+  trajectory_ << text << std::flush;
+  trajectory_bytes_ += std::int64_t(text.size());
 }
 
 void RunWriter::finish(const RunResult& result, const RunInfo& info, const PackingAnalysis& analysis) {

@@ -139,9 +139,9 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
   v.number("sleep_time", s.sleep_time_s, Key::in("s"));
   v.boolean("freeze", s.freeze, Key{});
   v.optional_number("freeze_distance", s.freeze_distance_m,
-                    Key::in("m").unset_means(3.0 * particle_size_m(particles), "3 particle sizes"));
+                    Key::in("m").unset_means(kDefaultFreezeDistanceSizes * particle_size_m(particles), "3 particle sizes"));
   v.optional_number("thaw_distance", s.thaw_distance_m,
-                    Key::in("m").unset_means(2.0 * particle_size_m(particles), "2 particle sizes"));
+                    Key::in("m").unset_means(kDefaultThawDistanceSizes * particle_size_m(particles), "1.2 particle sizes"));
   v.number("freeze_interval", s.freeze_interval_s, Key::in("s"));
   v.boolean("ccd", s.ccd, Key{});
 }
@@ -160,6 +160,8 @@ template <class V, class O>
 void visit_output(V& v, O& o) {
   v.number("trajectory_interval", o.trajectory_interval_s, Key::in("s"));
   v.number("timeseries_interval", o.timeseries_interval_s, Key::in("s"));
+  v.integer("checkpoint_every", o.checkpoint_every, Key{});
+  v.number("checkpoint_interval", o.checkpoint_interval_s, Key::in("s").used_if(o.checkpoint_every > 0));
 }
 
 template <class V, class R>

@@ -20,10 +20,10 @@ double rest_speed_m_per_s(const ScenarioSpec& s) {
   return s.stop.rest_speed_m_per_s.value_or(default_rest_speed_m_per_s(s.particles));
 }
 double freeze_distance_m(const ScenarioSpec& s) {
-  return s.solver.freeze_distance_m.value_or(3.0 * particle_size_m(s.particles));
+  return s.solver.freeze_distance_m.value_or(kDefaultFreezeDistanceSizes * particle_size_m(s.particles));
 }
 double thaw_distance_m(const ScenarioSpec& s) {
-  return s.solver.thaw_distance_m.value_or(2.0 * particle_size_m(s.particles));
+  return s.solver.thaw_distance_m.value_or(kDefaultThawDistanceSizes * particle_size_m(s.particles));
 }
 
 const char* to_string(ContainerKind k) {

@@ -85,7 +85,7 @@ struct SolverSpec {
   // Freezing settled bodies far from any moving one (run/freezer.h).
   bool freeze = false;
   std::optional<double> freeze_distance_m;  // default: 3 particle sizes
-  std::optional<double> thaw_distance_m;    // default: 2 particle sizes
+  std::optional<double> thaw_distance_m;    // default: kDefaultThawDistanceSizes particle sizes
   double freeze_interval_s = 0.05;
   bool ccd = true;  // continuous collision detection for bodies faster than half their size per step
 };
@@ -100,6 +100,11 @@ struct StopSpec {
 struct OutputSpec {
   double trajectory_interval_s = 0.0;  // 0 = no trajectory dump
   double timeseries_interval_s = 0.05;
+  // Checkpoints (packsim run --resume): every `checkpoint_every` batches the run passes
+  // through a checkpoint (0 = never); the file is written when `checkpoint_interval_s` of wall
+  // time have passed since the last one.
+  int checkpoint_every = 100;
+  double checkpoint_interval_s = 600.0;
 };
 
 // Frames rendered during the run (render/frame_recorder.h). Without `interval_s` nothing is
@@ -142,12 +147,15 @@ double sleep_linear_m_per_s(const ScenarioSpec& s);    // default: 3 particle si
 double sleep_angular_rad_per_s(const ScenarioSpec& s);  // default: kDefaultSleepAngularRadPerS
 double rest_speed_m_per_s(const ScenarioSpec& s);      // default: 1 particle size per second
 double freeze_distance_m(const ScenarioSpec& s);       // default: 3 particle sizes
-double thaw_distance_m(const ScenarioSpec& s);         // default: 2 particle sizes
+double thaw_distance_m(const ScenarioSpec& s);         // default: kDefaultThawDistanceSizes
 
 // The defaults themselves, for the writer and the docs.
 double default_sleep_linear_m_per_s(const ParticlesSpec& p);
 double default_rest_speed_m_per_s(const ParticlesSpec& p);
 inline constexpr double kDefaultSleepAngularRadPerS = 6.0;
+// Freezing distances in particle sizes (docs/performance.md measures the choice).
+inline constexpr double kDefaultFreezeDistanceSizes = 3.0;
+inline constexpr double kDefaultThawDistanceSizes = 1.2;
 
 const char* to_string(ContainerKind k);
 const char* to_string(ParticleShape s);

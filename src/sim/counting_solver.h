@@ -10,6 +10,9 @@ namespace packsim {
 
 class CountingSolver : public btSequentialImpulseConstraintSolver {
  public:
+  // The counters outlive the solver: World rebuilds its engine and keeps counting.
+  explicit CountingSolver(SolverCounters& counters) : counters_(counters) {}
+
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
                                         btPersistentManifold** manifolds, int num_manifolds,
                                         btTypedConstraint** constraints, int num_constraints,
@@ -28,7 +31,7 @@ class CountingSolver : public btSequentialImpulseConstraintSolver {
   const SolverCounters& counters() const { return counters_; }
 
  private:
-  SolverCounters counters_;
+  SolverCounters& counters_;
 };
 
 }  // namespace packsim

@@ -5,6 +5,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "io/exact_text.h"
 #include "sim/contact_mixing.h"
 #include "sim/counting_solver.h"
 
@@ -29,11 +30,20 @@ struct World::Impl {
   double M;            // kg
   double velocity_unit;  // m/s (time unit is 1 s)
 
-  btDefaultCollisionConfiguration collision_config;
-  btCollisionDispatcher dispatcher{&collision_config};
-  btDbvtBroadphase broadphase;
-  CountingSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  SolverCounters counters;
+  // Bullet's engine objects. They hold caches (contact manifolds with their warm-start
+  // impulses, the pair cache, broadphase trees) that no body state shows; rebuild() replaces
+  // them so that a world restored from saved state is the same world bit for bit.
+  struct Engine {
+    explicit Engine(SolverCounters& counters) : solver(counters) {}
+    btDefaultCollisionConfiguration collision_config;
+    btCollisionDispatcher dispatcher{&collision_config};
+    btDbvtBroadphase broadphase;
+    CountingSolver solver;
+    btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  };
+  std::unique_ptr<Engine> engine;
+  btDiscreteDynamicsWorld* world = nullptr;  // engine->world
 
   // Owned Bullet objects. deque: stable addresses for the user pointers.
   std::deque<btDefaultMotionState> motion_states;
@@ -42,29 +52,98 @@ struct World::Impl {
   std::deque<std::unique_ptr<btTriangleMesh>> triangle_meshes;
   std::deque<ContactData> contact_data;
   std::vector<btRigidBody*> bodies;  // dynamic bodies, index = BodyId
+  std::vector<btCollisionShape*> body_shapes;  // index = BodyId
+  std::vector<ContactData*> body_contact;      // index = BodyId
   std::vector<BodySpec> specs;
   std::vector<bool> frozen;
   int frozen_count = 0;
+  std::vector<BodyId> dynamic;         // bodies not frozen
+  std::vector<int> dynamic_slot;       // index in `dynamic`, or -1 when frozen
 
   bool any_friction = false, any_rolling = false, any_restitution = false, any_soft = false;
 
   explicit Impl(const WorldSettings& s)
       : settings(s), L(s.length_unit_m), M(s.mass_unit_kg), velocity_unit(s.length_unit_m) {
     install_contact_mixing();
-    world.setGravity(btVector3(0, 0, btScalar(-s.gravity_m_per_s2 / L)));
-    btContactSolverInfo& info = world.getSolverInfo();
-    info.m_numIterations = s.iterations;
-    info.m_splitImpulse = s.split_impulse ? 1 : 0;
-    world.getDispatchInfo().m_deterministicOverlappingPairs = s.deterministic_pairs;
     // Bullet keeps the time a body must stay below its thresholds in a process-wide global.
     gDeactivationTime = btScalar(s.sleep_time_s);
+    make_engine();
+  }
+
+  void make_engine() {
+    engine = std::make_unique<Engine>(counters);
+    world = &engine->world;
+    world->setGravity(btVector3(0, 0, btScalar(-settings.gravity_m_per_s2 / L)));
+    btContactSolverInfo& info = world->getSolverInfo();
+    info.m_numIterations = settings.iterations;
+    info.m_splitImpulse = settings.split_impulse ? 1 : 0;
+    world->getDispatchInfo().m_deterministicOverlappingPairs = settings.deterministic_pairs;
+    // Bullet recomputes every object's bounding box each step unless told not to; static and
+    // sleeping bodies do not move, and with thousands of frozen bodies that scan would be
+    // most of a step. Bodies are only ever moved by the dynamics, so this is exact.
+    world->setForceUpdateAllAabbs(false);
+  }
+
+  // A new Bullet body for `id` at `pose`, moving with `v` and `w` (internal units), frozen or
+  // not; not yet in the world.
+  btRigidBody* make_body(BodyId id, const btTransform& pose, const btVector3& v, const btVector3& w) {
+    const BodySpec& spec = specs[size_t(id)];
+    btCollisionShape* shape = body_shapes[size_t(id)];
+    const btScalar mass = btScalar(spec.mass_kg / M);
+    btVector3 inertia(0, 0, 0);
+    shape->calculateLocalInertia(mass, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, inertia);
+    info.m_startWorldTransform = pose;
+    info.m_linearSleepingThreshold = btScalar(settings.sleep_linear_m_per_s / velocity_unit);
+    info.m_angularSleepingThreshold = btScalar(settings.sleep_angular_rad_per_s);
+    auto* body = new btRigidBody(info);
+    body->setLinearVelocity(v);
+    body->setAngularVelocity(w);
+    apply_material(body, spec.material, *body_contact[size_t(id)]);
+    if (!settings.sleeping) body->setActivationState(DISABLE_DEACTIVATION);
+    if (settings.ccd) {
+      // Bullet sweeps a sphere of this radius when the body moves more than the threshold in
+      // one step; slower bodies cost nothing extra.
+      const double radius = body_contact[size_t(id)]->radius;
+      body->setCcdMotionThreshold(btScalar(0.5 * radius));
+      body->setCcdSweptSphereRadius(btScalar(0.9 * radius));
+    }
+    return body;
+  }
+
+  // Frozen: a static collider (Bullet files a body as static or dynamic when it is added).
+  static void make_static(btRigidBody* b) {
+    b->setLinearVelocity(btVector3(0, 0, 0));
+    b->setAngularVelocity(btVector3(0, 0, 0));
+    b->setMassProps(0, btVector3(0, 0, 0));
+    b->setCollisionFlags(b->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    b->updateInertiaTensor();
+  }
+
+  void add_dynamic(BodyId id) {
+    dynamic_slot[size_t(id)] = int(dynamic.size());
+    dynamic.push_back(id);
+  }
+
+  void remove_dynamic(BodyId id) {
+    // Swap with the last: O(1), and the order stays a function of the sequence of calls.
+    const int slot = dynamic_slot[size_t(id)];
+    const BodyId last = dynamic.back();
+    dynamic[size_t(slot)] = last;
+    dynamic_slot[size_t(last)] = slot;
+    dynamic.pop_back();
+    dynamic_slot[size_t(id)] = -1;
   }
 
   ~Impl() {
-    for (int i = world.getNumCollisionObjects() - 1; i >= 0; --i) {
-      world.removeCollisionObject(world.getCollisionObjectArray()[i]);
-    }
+    remove_all();
     for (btRigidBody* b : bodies) delete b;
+  }
+
+  void remove_all() {
+    for (int i = world->getNumCollisionObjects() - 1; i >= 0; --i) {
+      world->removeCollisionObject(world->getCollisionObjectArray()[i]);
+    }
   }
 
   ContactData& make_contact_data(const ContactMaterial& m, double radius_internal) {
@@ -98,7 +177,7 @@ struct World::Impl {
     btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape);
     auto body = std::make_unique<btRigidBody>(info);
     apply_material(body.get(), m, make_contact_data(m, 0.0));
-    world.addRigidBody(body.get());
+    world->addRigidBody(body.get());
     walls.push_back(std::move(body));
   }
 };
@@ -145,47 +224,36 @@ BodyId World::add_body(const BodySpec& spec) {
     radius_internal = spec.half_extents_m.minCoeff() / w.L;
     shape = std::move(box);
   }
-  const btScalar mass = btScalar(spec.mass_kg / w.M);
-  btVector3 inertia(0, 0, 0);
-  shape->calculateLocalInertia(mass, inertia);
+  const BodyId id = BodyId(w.bodies.size());
+  w.specs.push_back(spec);
+  w.body_shapes.push_back(shape.get());
+  w.body_contact.push_back(&w.make_contact_data(spec.material, radius_internal));
+  w.shapes.push_back(std::move(shape));
 
   btTransform pose;
   pose.setOrigin(to_bt(spec.position_m, w.L));
   pose.setRotation(btQuaternion(btScalar(spec.orientation.x()), btScalar(spec.orientation.y()),
                                 btScalar(spec.orientation.z()), btScalar(spec.orientation.w())));
-  btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape.get(), inertia);
-  info.m_startWorldTransform = pose;
-  info.m_linearSleepingThreshold = btScalar(w.settings.sleep_linear_m_per_s / w.velocity_unit);
-  info.m_angularSleepingThreshold = btScalar(w.settings.sleep_angular_rad_per_s);
-  auto* body = new btRigidBody(info);
-  body->setLinearVelocity(to_bt(spec.velocity_m_per_s, w.velocity_unit));
-  body->setAngularVelocity(to_bt(spec.angular_velocity_rad_per_s, 1.0));
-  w.apply_material(body, spec.material, w.make_contact_data(spec.material, radius_internal));
-  if (!w.settings.sleeping) body->setActivationState(DISABLE_DEACTIVATION);
-  if (w.settings.ccd) {
-    // Bullet sweeps a sphere of this radius when the body moves more than the threshold in
-    // one step; slower bodies cost nothing extra.
-    body->setCcdMotionThreshold(btScalar(0.5 * radius_internal));
-    body->setCcdSweptSphereRadius(btScalar(0.9 * radius_internal));
-  }
-  w.world.addRigidBody(body);
+  btRigidBody* body = w.make_body(id, pose, to_bt(spec.velocity_m_per_s, w.velocity_unit),
+                                  to_bt(spec.angular_velocity_rad_per_s, 1.0));
+  w.world->addRigidBody(body);
 
-  w.shapes.push_back(std::move(shape));
   w.bodies.push_back(body);
-  w.specs.push_back(spec);
   w.frozen.push_back(false);
+  w.dynamic_slot.push_back(-1);
+  w.add_dynamic(id);
   w.any_friction |= spec.material.friction > 0;
   w.any_rolling |= spec.material.rolling_friction > 0;
   w.any_restitution |= spec.material.restitution > 0;
   w.any_soft |= spec.material.stiffness_n_per_m.has_value();
-  return BodyId(w.bodies.size() - 1);
+  return id;
 }
 
 void World::step() {
   const double h = impl_->settings.timestep_s / impl_->settings.substeps;
   // maxSubSteps = 0: exactly one internal step of h per call, no interpolation, no
   // accumulator round-off that could occasionally add or drop a substep.
-  for (int i = 0; i < impl_->settings.substeps; ++i) impl_->world.stepSimulation(btScalar(h), 0);
+  for (int i = 0; i < impl_->settings.substeps; ++i) impl_->world->stepSimulation(btScalar(h), 0);
 }
 
 int World::body_count() const { return int(impl_->bodies.size()); }
@@ -207,15 +275,17 @@ const BodySpec& World::spec(BodyId id) const { return impl_->specs.at(id); }
 
 int World::awake_count() const {
   int n = 0;
-  for (size_t i = 0; i < impl_->bodies.size(); ++i) n += !impl_->frozen[i] && impl_->bodies[i]->isActive() ? 1 : 0;
+  for (BodyId id : impl_->dynamic) n += impl_->bodies[size_t(id)]->isActive() ? 1 : 0;
   return n;
 }
 
+const std::vector<BodyId>& World::dynamic_bodies() const { return impl_->dynamic; }
+
 double World::kinetic_energy_j() const {
   double e = 0.0;  // internal units: M L^2 / s^2
-  for (size_t i = 0; i < impl_->bodies.size(); ++i) {
-    const btRigidBody* b = impl_->bodies[i];
-    if (impl_->frozen[i] || !b->isActive()) continue;  // sleeping and frozen bodies do not move
+  for (BodyId id : impl_->dynamic) {
+    const btRigidBody* b = impl_->bodies[size_t(id)];
+    if (!b->isActive()) continue;  // sleeping and frozen bodies do not move
     const btVector3 v = b->getLinearVelocity();
     const btVector3 w = b->getAngularVelocity();
     const btVector3 inv_inertia = b->getInvInertiaDiagLocal();
@@ -231,17 +301,15 @@ double World::kinetic_energy_j() const {
 
 double World::max_speed_m_per_s() const {
   double v2 = 0.0;
-  for (size_t i = 0; i < impl_->bodies.size(); ++i) {
-    const btRigidBody* b = impl_->bodies[i];
-    if (!impl_->frozen[i] && b->isActive()) v2 = std::max(v2, double(b->getLinearVelocity().length2()));
+  for (BodyId id : impl_->dynamic) {
+    const btRigidBody* b = impl_->bodies[size_t(id)];
+    if (b->isActive()) v2 = std::max(v2, double(b->getLinearVelocity().length2()));
   }
   return std::sqrt(v2) * impl_->velocity_unit;
 }
 
 void World::wake_all() {
-  for (size_t i = 0; i < impl_->bodies.size(); ++i) {
-    if (!impl_->frozen[i]) impl_->bodies[i]->activate(true);
-  }
+  for (BodyId id : impl_->dynamic) impl_->bodies[size_t(id)]->activate(true);
 }
 
 Eigen::Vector3d World::position_m(BodyId id) const {
@@ -255,47 +323,193 @@ double World::speed2_m2_per_s2(BodyId id) const {
   return double(impl_->bodies[size_t(id)]->getLinearVelocity().length2()) * impl_->velocity_unit * impl_->velocity_unit;
 }
 
+double World::angular_speed2_rad2_per_s2(BodyId id) const {
+  if (impl_->frozen[size_t(id)]) return 0.0;
+  return double(impl_->bodies[size_t(id)]->getAngularVelocity().length2());
+}
+
 void World::freeze(BodyId id) {
   Impl& w = *impl_;
   if (w.frozen[size_t(id)]) return;
   btRigidBody* b = w.bodies[size_t(id)];
-  // Bullet files a body as static or dynamic when it is added, so remove and re-add it.
-  w.world.removeRigidBody(b);
-  b->setLinearVelocity(btVector3(0, 0, 0));
-  b->setAngularVelocity(btVector3(0, 0, 0));
-  b->setMassProps(0, btVector3(0, 0, 0));
-  b->setCollisionFlags(b->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-  b->updateInertiaTensor();
-  w.world.addRigidBody(b);
+  w.world->removeRigidBody(b);
+  Impl::make_static(b);
+  w.world->addRigidBody(b);
   w.frozen[size_t(id)] = true;
   ++w.frozen_count;
+  w.remove_dynamic(id);
 }
 
 void World::thaw(BodyId id) {
   Impl& w = *impl_;
   if (!w.frozen[size_t(id)]) return;
-  btRigidBody* b = w.bodies[size_t(id)];
-  w.world.removeRigidBody(b);
-  b->setCollisionFlags(b->getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT);
-  const btScalar mass = btScalar(w.specs[size_t(id)].mass_kg / w.M);
-  btVector3 inertia(0, 0, 0);
-  b->getCollisionShape()->calculateLocalInertia(mass, inertia);
-  b->setMassProps(mass, inertia);
-  b->updateInertiaTensor();
-  b->setLinearVelocity(btVector3(0, 0, 0));
-  b->setAngularVelocity(btVector3(0, 0, 0));
-  w.world.addRigidBody(b);
+  btRigidBody* old = w.bodies[size_t(id)];
+  w.world->removeRigidBody(old);
+  // A fresh body at the same pose, at rest: exactly the state add_body would give it.
+  btRigidBody* b = w.make_body(id, old->getWorldTransform(), btVector3(0, 0, 0), btVector3(0, 0, 0));
+  delete old;
+  w.bodies[size_t(id)] = b;
+  w.world->addRigidBody(b);
   b->activate(true);
   if (!w.settings.sleeping) b->setActivationState(DISABLE_DEACTIVATION);
   w.frozen[size_t(id)] = false;
   --w.frozen_count;
+  w.add_dynamic(id);
+}
+
+namespace {
+
+void write_vector(ExactWriter& out, const Eigen::Vector3d& v) { out.real(v.x()).real(v.y()).real(v.z()); }
+Eigen::Vector3d read_vector(ExactReader& in) {
+  const double x = in.real(), y = in.real();
+  return Eigen::Vector3d(x, y, in.real());
+}
+void write_bt(ExactWriter& out, const btVector3& v) { out.real(double(v.x())).real(double(v.y())).real(double(v.z())); }
+btVector3 read_bt(ExactReader& in) {
+  const btScalar x = btScalar(in.real()), y = btScalar(in.real());
+  return btVector3(x, y, btScalar(in.real()));
+}
+
+void write_spec(ExactWriter& out, const BodySpec& b) {
+  out.word(b.shape == BodyShape::Sphere ? "sphere" : "box").real(b.radius_m);
+  write_vector(out, b.half_extents_m);
+  out.real(b.rounding_m).real(b.mass_kg).integer(b.type);
+  const ContactMaterial& m = b.material;
+  out.real(m.friction).real(m.rolling_friction).real(m.restitution);
+  out.real(m.stiffness_n_per_m.value_or(-1.0)).real(m.damping_n_s_per_m.value_or(-1.0));
+  // The spec's pose and velocities are those at release (the state below is the current one).
+  write_vector(out, b.position_m);
+  out.real(b.orientation.w()).real(b.orientation.x()).real(b.orientation.y()).real(b.orientation.z());
+  write_vector(out, b.velocity_m_per_s);
+  write_vector(out, b.angular_velocity_rad_per_s);
+}
+
+BodySpec read_spec(ExactReader& in) {
+  BodySpec b;
+  const std::string shape = in.word();
+  if (shape != "sphere" && shape != "box") throw std::runtime_error("checkpoint: unknown shape '" + shape + "'");
+  b.shape = shape == "sphere" ? BodyShape::Sphere : BodyShape::Box;
+  b.radius_m = in.real();
+  b.half_extents_m = read_vector(in);
+  b.rounding_m = in.real();
+  b.mass_kg = in.real();
+  b.type = int(in.integer());
+  ContactMaterial& m = b.material;
+  m.friction = in.real();
+  m.rolling_friction = in.real();
+  m.restitution = in.real();
+  const double stiffness = in.real(), damping = in.real();
+  if (stiffness >= 0) m.stiffness_n_per_m = stiffness;
+  if (damping >= 0) m.damping_n_s_per_m = damping;
+  b.position_m = read_vector(in);
+  const double qw = in.real(), qx = in.real(), qy = in.real();
+  b.orientation = Eigen::Quaterniond(qw, qx, qy, in.real());
+  b.velocity_m_per_s = read_vector(in);
+  b.angular_velocity_rad_per_s = read_vector(in);
+  return b;
+}
+
+}  // namespace
+
+std::string World::save_state() const {
+  const Impl& w = *impl_;
+  ExactWriter out;
+  out.word("world").integer(body_count()).word(bullet_precision());
+  out.integer(std::int64_t(w.counters.contact_rows)).integer(std::int64_t(w.counters.friction_rows));
+  out.integer(std::int64_t(w.counters.rolling_friction_rows)).integer(std::int64_t(w.counters.solver_calls));
+  out.newline();
+  for (BodyId id = 0; id < body_count(); ++id) {
+    const btRigidBody* b = w.bodies[size_t(id)];
+    out.word("body");
+    write_spec(out, w.specs[size_t(id)]);
+    out.integer(w.frozen[size_t(id)] ? 1 : 0).integer(b->getActivationState()).real(double(b->getDeactivationTime()));
+    const btTransform& t = b->getWorldTransform();
+    write_bt(out, t.getOrigin());
+    // The rotation matrix itself: a quaternion round trip would not restore it bit for bit.
+    for (int r = 0; r < 3; ++r) write_bt(out, t.getBasis()[r]);
+    write_bt(out, b->getLinearVelocity());
+    write_bt(out, b->getAngularVelocity());
+    out.newline();
+  }
+  return out.str();
+}
+
+void World::restore_state(const std::string& state) {
+  Impl& w = *impl_;
+  ExactReader in(state);
+  in.expect("world");
+  const int n = int(in.integer());
+  const std::string precision = in.word();
+  if (precision != bullet_precision()) {
+    throw std::runtime_error("checkpoint was written by the " + precision + " build; this is the " +
+                             bullet_precision() + " build");
+  }
+  SolverCounters counters;
+  counters.contact_rows = std::uint64_t(in.integer());
+  counters.friction_rows = std::uint64_t(in.integer());
+  counters.rolling_friction_rows = std::uint64_t(in.integer());
+  counters.solver_calls = std::uint64_t(in.integer());
+  const bool add_bodies = body_count() == 0;
+  if (!add_bodies && n != body_count()) {
+    throw std::runtime_error("checkpoint holds " + std::to_string(n) + " bodies, the world " +
+                             std::to_string(body_count()));
+  }
+  struct Saved {
+    bool frozen;
+    int activation;
+    btScalar deactivation_time;
+    btTransform pose;
+    btVector3 v, omega;
+  };
+  std::vector<Saved> saved(static_cast<size_t>(n));
+  for (int id = 0; id < n; ++id) {
+    in.expect("body");
+    const BodySpec spec = read_spec(in);
+    if (add_bodies) add_body(spec);
+    Saved& s = saved[size_t(id)];
+    s.frozen = in.integer() != 0;
+    s.activation = int(in.integer());
+    s.deactivation_time = btScalar(in.real());
+    const btVector3 origin = read_bt(in);
+    btMatrix3x3 basis;
+    for (int r = 0; r < 3; ++r) basis[r] = read_bt(in);
+    s.pose = btTransform(basis, origin);
+    s.v = read_bt(in);
+    s.omega = read_bt(in);
+  }
+
+  // A new engine, the walls in their order, then every body new, in id order.
+  w.remove_all();
+  w.make_engine();
+  for (auto& wall : w.walls) w.world->addRigidBody(wall.get());
+  w.dynamic.clear();
+  w.frozen_count = 0;
+  for (BodyId id = 0; id < n; ++id) {
+    const Saved& s = saved[size_t(id)];
+    delete w.bodies[size_t(id)];
+    btRigidBody* b = w.make_body(id, s.pose, s.v, s.omega);
+    w.bodies[size_t(id)] = b;
+    w.frozen[size_t(id)] = s.frozen;
+    if (s.frozen) {
+      Impl::make_static(b);
+      w.world->addRigidBody(b);
+      ++w.frozen_count;
+      w.dynamic_slot[size_t(id)] = -1;
+    } else {
+      w.world->addRigidBody(b);
+      b->forceActivationState(s.activation);
+      b->setDeactivationTime(s.deactivation_time);
+      w.add_dynamic(id);
+    }
+  }
+  w.counters = counters;
 }
 
 bool World::is_frozen(BodyId id) const { return impl_->frozen[size_t(id)]; }
 int World::frozen_count() const { return impl_->frozen_count; }
 
 const WorldSettings& World::settings() const { return impl_->settings; }
-const SolverCounters& World::solver_counters() const { return impl_->solver.counters(); }
+const SolverCounters& World::solver_counters() const { return impl_->counters; }
 
 std::vector<std::string> World::active_effects() const {
   std::vector<std::string> effects;

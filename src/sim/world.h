@@ -101,6 +101,10 @@ class World {
   Eigen::Vector3d position_m(BodyId id) const;  // cheaper than state() in hot loops
   bool is_awake(BodyId id) const;
   double speed2_m2_per_s2(BodyId id) const;  // squared linear speed
+  double angular_speed2_rad2_per_s2(BodyId id) const;
+  // The bodies that are not frozen, in a deterministic order: every per-step scan of the
+  // driver walks this list, so a step costs what moves, not the whole pile.
+  const std::vector<BodyId>& dynamic_bodies() const;
   const BodySpec& spec(BodyId id) const;
   int awake_count() const;
   bool all_asleep() const { return awake_count() == 0; }
@@ -116,6 +120,16 @@ class World {
   void thaw(BodyId id);
   bool is_frozen(BodyId id) const;
   int frozen_count() const;
+
+  // Checkpoints. save_state() writes every body (its spec, exact pose, velocities, sleep
+  // state, frozen or not) and the solver counters as text. restore_state() puts that state
+  // back and rebuilds Bullet's engine from it, which drops the caches no body state shows
+  // (contact manifolds and their warm-start impulses, the pair cache, broadphase trees).
+  // A run that goes on past a checkpoint and a run resumed from its file both pass through
+  // restore_state(), so they continue identically. On a world with walls but no bodies it
+  // adds the saved bodies; otherwise the bodies must be the saved ones, in the same order.
+  std::string save_state() const;
+  void restore_state(const std::string& state);
 
   const WorldSettings& settings() const;
   const SolverCounters& solver_counters() const;

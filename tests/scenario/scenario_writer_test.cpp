@@ -70,6 +70,8 @@ void expect_same_spec(const ScenarioSpec& a, const ScenarioSpec& b) {
   EXPECT_EQ(a.stop.rest_time_s, b.stop.rest_time_s);
   EXPECT_EQ(a.output.trajectory_interval_s, b.output.trajectory_interval_s);
   EXPECT_EQ(a.output.timeseries_interval_s, b.output.timeseries_interval_s);
+  EXPECT_EQ(a.output.checkpoint_every, b.output.checkpoint_every);
+  EXPECT_EQ(a.output.checkpoint_interval_s, b.output.checkpoint_interval_s);
 }
 
 // What the resolved file must read back as: the spec with its size-dependent defaults

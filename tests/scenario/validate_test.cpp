@@ -192,6 +192,8 @@ const test::BadInput kValidateBadInputs[] = {
      "output.trajectory_interval must be >= 0 s (got -1)"},
     {"TimeseriesInterval", "[output]\ntimeseries_interval = 0\n", 2, 23, "output.timeseries_interval",
      "output.timeseries_interval must be > 0 s (got 0)"},
+    {"CheckpointEvery", "[output]\ncheckpoint_every = -1\n", 2, 20, "output.checkpoint_every",
+     "output.checkpoint_every must be >= 0 (got -1)"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, ValidateBadInput, testing::ValuesIn(kValidateBadInputs), test::bad_input_name);

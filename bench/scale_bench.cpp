@@ -1,0 +1,110 @@
+// bench_scale: wall time per dropped particle as the bed grows, in one run.
+// Runs a scenario in-process and timestamps the moment the feed count crosses each multiple
+// of --bin, so the cost of particles 1000-2000 and of 14000-15000 come from the same process
+// on the same machine load: their ratio is the number docs/performance.md reports, the
+// absolute seconds are context. Also prints peak resident memory per particle.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "run/prepare_run.h"
+#include "run/run_driver.h"
+#include "scenario/scenario_reader.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+long peak_rss_kib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;  // KiB on Linux
+}
+
+struct Bin {
+  int first = 0, last = 0;  // particles fed
+  double wall_s = 0;
+  std::int64_t steps = 0;
+};
+
+// Closes a bin each time the number of fed particles reaches the next multiple of `bin`.
+class BinTimer : public packsim::RunObserver {
+ public:
+  explicit BinTimer(int bin) : bin_(bin), start_(Clock::now()), last_(start_) {}
+
+  void on_sample(const packsim::TimeseriesRow& r) override {
+    if (r.particles < next_) return;
+    close(r.particles, r.steps);
+    next_ = (r.particles / bin_ + 1) * bin_;
+  }
+
+  void finish(int particles, std::int64_t steps) { close(particles, steps); }
+  const std::vector<Bin>& bins() const { return bins_; }
+  double total_s() const { return std::chrono::duration<double>(last_ - start_).count(); }
+
+ private:
+  void close(int particles, std::int64_t steps) {
+    const Clock::time_point now = Clock::now();
+    bins_.push_back({first_, particles, std::chrono::duration<double>(now - last_).count(), steps - steps_});
+    first_ = particles;
+    steps_ = steps;
+    last_ = now;
+  }
+
+  int bin_;
+  int next_ = 0, first_ = 0;
+  std::int64_t steps_ = 0;
+  Clock::time_point start_, last_;
+  std::vector<Bin> bins_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Wall time per dropped particle as the bed grows (one run, one process)."};
+  std::string scenario;
+  std::vector<std::string> sets;
+  int bin = 1000;
+  app.add_option("scenario", scenario, "scenario file")->required();
+  app.add_option("--set", sets, "KEY=VALUE override, as packsim run");
+  app.add_option("--bin", bin, "particles per row")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<packsim::Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(packsim::parse_override(s));
+  const long rss_before_kib = peak_rss_kib();
+  const packsim::PreparedRun run = packsim::prepare_run(packsim::read_scenario(scenario, overrides));
+
+  BinTimer timer(bin);
+  const packsim::RunResult result = packsim::run_simulation(run, timer);
+  timer.finish(result.particles, result.steps);
+
+  std::printf("%-13s %10s %10s %14s %14s %8s\n", "particles", "wall_s", "steps", "ms_per_particle",
+              "steps_per_part", "ratio");
+  // Ratios are against the bin that starts at `bin` (particles 1000-2000 by default), or the
+  // first bin when the run is shorter.
+  double reference_ms = 0;
+  for (const Bin& b : timer.bins()) {
+    if (b.last > b.first && (reference_ms == 0 || b.first == bin)) reference_ms = 1e3 * b.wall_s / (b.last - b.first);
+  }
+  for (const Bin& b : timer.bins()) {
+    const int n = b.last - b.first;
+    if (n <= 0) continue;
+    const double ms = 1e3 * b.wall_s / n;
+    std::printf("%6d-%-6d %10.2f %10lld %14.2f %14.1f %8.2f\n", b.first, b.last, b.wall_s,
+                static_cast<long long>(b.steps), ms, double(b.steps) / n, ms / reference_ms);
+  }
+  const long rss_kib = peak_rss_kib();
+  std::printf("total wall %.1f s for %d particles (%s); %lld steps, %.1f s simulated, %.1f s skipped\n",
+              timer.total_s(), result.particles, packsim::to_string(result.status),
+              static_cast<long long>(result.steps), result.simulated_s, result.skipped_s);
+  std::printf("peak resident memory %.1f MiB; %.2f KiB per particle above the %.1f MiB before the run\n",
+              rss_kib / 1024.0, double(rss_kib - rss_before_kib) / std::max(1, result.particles),
+              rss_before_kib / 1024.0);
+  return 0;
+}

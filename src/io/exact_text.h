@@ -1,0 +1,93 @@
+// ExactWriter / ExactReader: numbers as text that reads back bit for bit (C99 hex floats,
+// "%a"), for checkpoints: a resumed run must continue from exactly the saved state.
+// Values are separated by spaces; a reader throws std::runtime_error on a malformed token.
+// Header-only: both the Bullet layer (src/sim) and the core use it.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace packsim {
+
+class ExactWriter {
+ public:
+  ExactWriter& real(double v);
+  ExactWriter& integer(std::int64_t v);
+  ExactWriter& word(const std::string& w);  // no spaces
+  ExactWriter& newline();
+  std::string str() const { return out_.str(); }
+
+ private:
+  std::ostringstream out_;
+};
+
+class ExactReader {
+ public:
+  explicit ExactReader(const std::string& text) : in_(text) {}
+  double real();
+  std::int64_t integer();
+  std::string word();
+  // Reads a word and throws unless it is `expected` (section tags keep files self-checking).
+  void expect(const std::string& expected);
+
+ private:
+  std::istringstream in_;
+};
+
+// Definitions.
+
+
+inline ExactWriter& ExactWriter::real(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a ", v);
+  out_ << buf;
+  return *this;
+}
+
+inline ExactWriter& ExactWriter::integer(std::int64_t v) {
+  out_ << v << ' ';
+  return *this;
+}
+
+inline ExactWriter& ExactWriter::word(const std::string& w) {
+  out_ << w << ' ';
+  return *this;
+}
+
+inline ExactWriter& ExactWriter::newline() {
+  out_ << '\n';
+  return *this;
+}
+
+inline std::string ExactReader::word() {
+  std::string w;
+  if (!(in_ >> w)) throw std::runtime_error("checkpoint ends early");
+  return w;
+}
+
+inline double ExactReader::real() {
+  const std::string w = word();
+  char* end = nullptr;
+  const double v = std::strtod(w.c_str(), &end);
+  if (end != w.c_str() + w.size()) throw std::runtime_error("checkpoint: '" + w + "' is not a number");
+  return v;
+}
+
+inline std::int64_t ExactReader::integer() {
+  const std::string w = word();
+  char* end = nullptr;
+  const long long v = std::strtoll(w.c_str(), &end, 10);
+  if (end != w.c_str() + w.size()) throw std::runtime_error("checkpoint: '" + w + "' is not an integer");
+  return v;
+}
+
+inline void ExactReader::expect(const std::string& expected) {
+  const std::string w = word();
+  if (w != expected) throw std::runtime_error("checkpoint: expected '" + expected + "', found '" + w + "'");
+}
+
+}  // namespace packsim

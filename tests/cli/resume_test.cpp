@@ -1,0 +1,89 @@
+// packsim run --resume: a run killed with SIGKILL continues from its last checkpoint and
+// ends byte for byte as the same run left alone (docs/performance.md, "Checkpoints").
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/test_support.h"
+
+namespace packsim::test {
+namespace {
+
+// 60 spheres into the HSP with freezing, a checkpoint pass every 5 batches, each one written
+// (interval 0), and a trajectory frame every simulated second: every kind of output a resume
+// must continue.
+const std::string kCheckpointed =
+    "seed = 7\n"
+    "[container]\nkind = \"tetra1\"\nedge = 0.1\n"
+    "[particles]\ncount = 60\ndiameter = 0.005\n"
+    "[feed]\ninterval = 0.3\n"
+    "[solver]\nfreeze = true\n"
+    "[output]\ntrajectory_interval = 1.0\ncheckpoint_every = 5\ncheckpoint_interval = 0\n";
+
+nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_text(path)); }
+
+TEST(Resume, KilledRunEndsExactlyAsTheUninterruptedOne) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kCheckpointed);
+  const CommandResult whole = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("whole"));
+  ASSERT_EQ(whole.exit_status, 0) << whole.output;
+  EXPECT_FALSE(file_exists(dir.file("whole/checkpoint.txt"))) << "a finished run keeps no checkpoint";
+
+  const std::string killed = dir.file("killed");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(PACKSIM_BIN, PACKSIM_BIN, "run", dir.file("s.toml").c_str(), "--out", killed.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it hard a little after its first checkpoint, so that rows and frames written after
+  // the checkpoint exist and the resume must cut them back.
+  for (int i = 0; i < 3000 && !file_exists(killed + "/checkpoint.txt"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed: nothing was tested";
+  ASSERT_FALSE(file_exists(killed + "/summary.json"));
+
+  const CommandResult resumed = run_packsim("run --resume " + killed);
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("resuming"), std::string::npos);
+  for (const char* file : {"packing.dump", "timeseries.csv", "trajectory.dump", "scenario.resolved.toml"}) {
+    EXPECT_EQ(read_text(killed + "/" + file), read_text(dir.file("whole/") + file)) << file << " differs";
+  }
+  const nlohmann::json a = read_json(dir.file("whole/summary.json")), b = read_json(killed + "/summary.json");
+  EXPECT_EQ(a["analysis"], b["analysis"]);
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["solver_rows"], b["solver_rows"]);
+  EXPECT_EQ(a["freezes"], b["freezes"]);
+}
+
+TEST(Resume, RefusesWhatItCannotContinue) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kCheckpointed);
+  ASSERT_EQ(run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("done")).exit_status, 0);
+  const CommandResult finished = run_packsim("run --resume " + dir.file("done"));
+  EXPECT_EQ(finished.exit_status, 2);
+  EXPECT_NE(finished.output.find("finished run"), std::string::npos) << finished.output;
+
+  const CommandResult nothing = run_packsim("run --resume " + dir.path());
+  EXPECT_EQ(nothing.exit_status, 2) << nothing.output;
+
+  const CommandResult with_set = run_packsim("run --resume " + dir.file("done") + " --set seed=2");
+  EXPECT_EQ(with_set.exit_status, 2) << with_set.output;
+  const CommandResult neither = run_packsim("run");
+  EXPECT_EQ(neither.exit_status, 2) << neither.output;
+}
+
+}  // namespace
+}  // namespace packsim::test
