@@ -7,11 +7,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "io/lammps_dump.h"
 #include "run/prepare_run.h"
 #include "run/run_driver.h"
 #include "scenario/scenario_reader.h"
@@ -70,9 +72,11 @@ int main(int argc, char** argv) {
   std::string scenario;
   std::vector<std::string> sets;
   int bin = 1000;
+  std::string dump_path;
   app.add_option("scenario", scenario, "scenario file")->required();
   app.add_option("--set", sets, "KEY=VALUE override, as packsim run");
   app.add_option("--bin", bin, "particles per row")->check(CLI::PositiveNumber);
+  app.add_option("--dump", dump_path, "also write the final packing here (LAMMPS dump, for packsim analyze)");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<packsim::Override> overrides;
@@ -98,6 +102,14 @@ int main(int argc, char** argv) {
     const double ms = 1e3 * b.wall_s / n;
     std::printf("%6d-%-6d %10.2f %10lld %14.2f %14.1f %8.2f\n", b.first, b.last, b.wall_s,
                 static_cast<long long>(b.steps), ms, double(b.steps) / n, ms / reference_ms);
+  }
+  if (!dump_path.empty()) {
+    std::ofstream out(dump_path, std::ios::binary);
+    packsim::write_lammps_frame(out, result.final_snapshot);
+    if (!out) {
+      std::fprintf(stderr, "bench_scale: cannot write %s\n", dump_path.c_str());
+      return 1;
+    }
   }
   const long rss_kib = peak_rss_kib();
   std::printf("total wall %.1f s for %d particles (%s); %lld steps, %.1f s simulated, %.1f s skipped\n",

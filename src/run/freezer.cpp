@@ -13,13 +13,40 @@ constexpr double kMoving = std::numeric_limits<double>::quiet_NaN();
 }
 
 Freezer::Freezer(const FreezeSettings& settings)
-    : settings_(settings), frozen_(settings.thaw_distance_m), unsettled_(settings.freeze_distance_m) {}
+    : settings_(settings),
+      frozen_(settings.thaw_distance_m),
+      unsettled_(settings.freeze_distance_m),
+      dynamic_(retire_distance_m(settings)) {}
+
+double Freezer::retire_distance_m(const FreezeSettings& s) {
+  // Beyond every recall ball (reach + 2 slack around a body's current position) with room to
+  // spare, so a retire pass never removes a body that a recall has put in place.
+  return s.contact_reach_m + 3.0 * s.recall_slack_m;
+}
+
+void Freezer::add_collider(int id) {
+  if (collider_slot_.size() <= size_t(id)) collider_slot_.resize(size_t(id) + 1, -1);
+  collider_slot_[size_t(id)] = int(colliders_.size());
+  colliders_.push_back(id);
+}
+
+void Freezer::remove_collider(int id) {
+  if (collider_slot_.size() <= size_t(id) || collider_slot_[size_t(id)] < 0) return;
+  const int slot = collider_slot_[size_t(id)], last = colliders_.back();
+  colliders_[size_t(slot)] = last;
+  collider_slot_[size_t(last)] = slot;
+  colliders_.pop_back();
+  collider_slot_[size_t(id)] = -1;
+}
 
 void Freezer::track_settling(const World& world, double t_s) {
   settled_.clear();
   unsettled_ids_.clear();
   moving_.clear();
-  if (still_since_s_.size() < size_t(world.body_count())) still_since_s_.resize(size_t(world.body_count()), kMoving);
+  if (still_since_s_.size() < size_t(world.body_count())) {
+    still_since_s_.resize(size_t(world.body_count()), kMoving);
+    recalled_at_m_.resize(size_t(world.body_count()), Eigen::Vector3d::Constant(kMoving));
+  }
   const double vl2 = settings_.settle_linear_m_per_s * settings_.settle_linear_m_per_s;
   const double wa2 = settings_.settle_angular_rad_per_s * settings_.settle_angular_rad_per_s;
   const double vm2 = settings_.moving_speed_m_per_s * settings_.moving_speed_m_per_s;
@@ -58,9 +85,55 @@ void Freezer::thaw_near_moving(World& world) {
   to_thaw.erase(std::unique(to_thaw.begin(), to_thaw.end()), to_thaw.end());
   for (int f : to_thaw) {
     frozen_.erase(f, world.position_m(f));
+    remove_collider(f);
     world.thaw(f);
     still_since_s_[size_t(f)] = kMoving;  // it must settle again before it can refreeze
+    recalled_at_m_[size_t(f)] = Eigen::Vector3d::Constant(kMoving);  // and look around itself
     ++thaws_;
+  }
+}
+
+void Freezer::recall_near_dynamic(World& world) {
+  if (world.retired_count() == 0) return;
+  const double slack2 = settings_.recall_slack_m * settings_.recall_slack_m;
+  std::vector<int> to_recall;
+  for (BodyId id : world.dynamic_bodies()) {
+    const Eigen::Vector3d p = world.position_m(id);
+    Eigen::Vector3d& at = recalled_at_m_[size_t(id)];
+    // Covered: everything within reach + slack of `at` is a collider, and the body is within
+    // slack of `at`. It stays covered through the next step unless it moves further.
+    const double step_m = std::sqrt(world.speed2_m2_per_s2(id)) * settings_.lookahead_s;
+    if (!std::isnan(at.x()) && (p - at).squaredNorm() < slack2 && step_m < settings_.recall_slack_m) continue;
+    const double r = settings_.contact_reach_m + settings_.recall_slack_m + step_m;
+    const double r2 = r * r;
+    frozen_.for_each_near(p, r, [&](int f) {
+      if (world.is_retired(f) && (world.position_m(f) - p).squaredNorm() < r2) to_recall.push_back(f);
+    });
+    at = p;
+  }
+  std::sort(to_recall.begin(), to_recall.end());
+  to_recall.erase(std::unique(to_recall.begin(), to_recall.end()), to_recall.end());
+  for (int f : to_recall) {
+    world.recall(f);
+    add_collider(f);
+  }
+}
+
+void Freezer::retire_far_from_dynamic(World& world) {
+  const double r = retire_distance_m(settings_), r2 = r * r;
+  dynamic_.clear();
+  for (BodyId id : world.dynamic_bodies()) dynamic_.insert(id, world.position_m(id));
+  std::vector<int> to_retire;
+  for (int c : colliders_) {
+    const Eigen::Vector3d p = world.position_m(c);
+    bool near = false;
+    dynamic_.for_each_near(p, r, [&](int a) { near = near || (world.position_m(a) - p).squaredNorm() < r2; });
+    if (!near) to_retire.push_back(c);
+  }
+  std::sort(to_retire.begin(), to_retire.end());
+  for (int c : to_retire) {
+    remove_collider(c);
+    world.retire(c);
   }
 }
 
@@ -80,6 +153,7 @@ void Freezer::freeze_far_from_unsettled(World& world) {
   for (int id : to_freeze) {
     world.freeze(id);
     frozen_.insert(id, world.position_m(id));
+    add_collider(id);
     ++freezes_;
   }
 }
@@ -87,9 +161,11 @@ void Freezer::freeze_far_from_unsettled(World& world) {
 void Freezer::update(World& world, double t_s, bool force) {
   track_settling(world, t_s);
   thaw_near_moving(world);
+  recall_near_dynamic(world);
   if (force || t_s >= next_freeze_s_ - 5e-7) {
     // Bodies thawed just now are not in settled_: they are candidates once they settle again.
     freeze_far_from_unsettled(world);
+    retire_far_from_dynamic(world);
     next_freeze_s_ = t_s + settings_.interval_s;
   }
 }
@@ -111,9 +187,15 @@ void Freezer::restore_state(const std::string& state, const World& world) {
   still_since_s_.assign(size_t(in.integer()), kMoving);
   for (double& t : still_since_s_) t = in.real();
   frozen_.clear();
+  colliders_.clear();
+  collider_slot_.assign(size_t(world.body_count()), -1);
   for (BodyId id = 0; id < world.body_count(); ++id) {
-    if (world.is_frozen(id)) frozen_.insert(id, world.position_m(id));
+    if (!world.is_frozen(id)) continue;
+    frozen_.insert(id, world.position_m(id));
+    if (!world.is_retired(id)) add_collider(id);
   }
+  // Every dynamic body looks around itself again at the next step.
+  recalled_at_m_.assign(size_t(world.body_count()), Eigen::Vector3d::Constant(kMoving));
 }
 
 }  // namespace packsim

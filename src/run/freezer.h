@@ -10,6 +10,9 @@
 // still, and one rolling sphere keeps every body it ever thawed awake with it. Freezing the
 // still part of the island at once keeps the awake set to the neighbourhood of what moves,
 // so the cost per dropped particle stays flat as the pile grows (docs/performance.md).
+// Frozen bodies far from every dynamic body are also retired (World::retire): out of Bullet's
+// world, whose per-step loops would otherwise still walk the whole pile. Around every dynamic
+// body, every frozen body it could touch within the next step is recalled first.
 // Every scan here walks World::dynamic_bodies() or a grid query, never the whole pile.
 #pragma once
 
@@ -31,6 +34,11 @@ struct FreezeSettings {
   double settle_linear_m_per_s = 0.015;  // settled: slower than this ...
   double settle_angular_rad_per_s = 6.0;  // ... and turning slower than this ...
   double settle_time_s = 0.1;             // ... for this long
+  // A frozen body closer than this to a dynamic one (centre to centre) may be touched by it:
+  // twice the particles' bounding radius plus contact slack. It must be in Bullet's world.
+  double contact_reach_m = 0.0055;
+  // A dynamic body looks for frozen bodies to recall again once it has moved this far.
+  double recall_slack_m = 0.00125;
 };
 
 class Freezer {
@@ -49,13 +57,23 @@ class Freezer {
  private:
   void track_settling(const World& world, double t_s);
   void thaw_near_moving(World& world);
+  void recall_near_dynamic(World& world);
   void freeze_far_from_unsettled(World& world);
+  void retire_far_from_dynamic(World& world);
+  void add_collider(int id);
+  static double retire_distance_m(const FreezeSettings& s);
+  void remove_collider(int id);
 
   FreezeSettings settings_;
   double next_freeze_s_ = 0.0;
   SpatialHash frozen_;            // cell = thaw distance
   SpatialHash unsettled_;         // cell = freeze distance; rebuilt at each freeze pass
+  SpatialHash dynamic_;           // cell = retire distance; rebuilt at each freeze pass
   std::vector<double> still_since_s_;  // per body id: when it last became still, NaN if moving
+  // Per body id: where it last recalled its surroundings (NaN: never, or since thawed).
+  std::vector<Eigen::Vector3d> recalled_at_m_;
+  std::vector<int> colliders_;      // frozen bodies in Bullet's world, in a deterministic order
+  std::vector<int> collider_slot_;  // per body id: index in colliders_, or -1
   std::vector<int> settled_, unsettled_ids_, moving_;  // scratch, filled by track_settling
   std::int64_t freezes_ = 0, thaws_ = 0;
 };

@@ -93,6 +93,11 @@ FreezeSettings freeze_settings(const ScenarioSpec& spec) {
   f.settle_linear_m_per_s = spec.solver.sleep_linear_m_per_s.value();
   f.settle_angular_rad_per_s = spec.solver.sleep_angular_rad_per_s.value();
   f.settle_time_s = spec.solver.sleep_time_s;
+  // Bodies touch at up to twice their bounding radius (cubes: corner to corner), plus
+  // Bullet's contact slack; recalls are redone after a move of a quarter size.
+  const double size_m = particle_size_m(spec.particles);
+  f.contact_reach_m = 2.0 * bounding_radius_m(spec.particles) + 0.1 * size_m;
+  f.recall_slack_m = 0.25 * size_m;
   return f;
 }
 

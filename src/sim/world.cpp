@@ -56,7 +56,8 @@ struct World::Impl {
   std::vector<ContactData*> body_contact;      // index = BodyId
   std::vector<BodySpec> specs;
   std::vector<bool> frozen;
-  int frozen_count = 0;
+  std::vector<bool> retired;  // frozen and out of Bullet's world
+  int frozen_count = 0, retired_count = 0;
   std::vector<BodyId> dynamic;         // bodies not frozen
   std::vector<int> dynamic_slot;       // index in `dynamic`, or -1 when frozen
 
@@ -240,6 +241,7 @@ BodyId World::add_body(const BodySpec& spec) {
 
   w.bodies.push_back(body);
   w.frozen.push_back(false);
+  w.retired.push_back(false);
   w.dynamic_slot.push_back(-1);
   w.add_dynamic(id);
   w.any_friction |= spec.material.friction > 0;
@@ -344,7 +346,12 @@ void World::thaw(BodyId id) {
   Impl& w = *impl_;
   if (!w.frozen[size_t(id)]) return;
   btRigidBody* old = w.bodies[size_t(id)];
-  w.world->removeRigidBody(old);
+  if (w.retired[size_t(id)]) {
+    w.retired[size_t(id)] = false;
+    --w.retired_count;
+  } else {
+    w.world->removeRigidBody(old);
+  }
   // A fresh body at the same pose, at rest: exactly the state add_body would give it.
   btRigidBody* b = w.make_body(id, old->getWorldTransform(), btVector3(0, 0, 0), btVector3(0, 0, 0));
   delete old;
@@ -422,7 +429,7 @@ std::string World::save_state() const {
     const btRigidBody* b = w.bodies[size_t(id)];
     out.word("body");
     write_spec(out, w.specs[size_t(id)]);
-    out.integer(w.frozen[size_t(id)] ? 1 : 0).integer(b->getActivationState()).real(double(b->getDeactivationTime()));
+    out.integer(w.retired[size_t(id)] ? 2 : w.frozen[size_t(id)] ? 1 : 0).integer(b->getActivationState()).real(double(b->getDeactivationTime()));
     const btTransform& t = b->getWorldTransform();
     write_bt(out, t.getOrigin());
     // The rotation matrix itself: a quaternion round trip would not restore it bit for bit.
@@ -455,7 +462,7 @@ void World::restore_state(const std::string& state) {
                              std::to_string(body_count()));
   }
   struct Saved {
-    bool frozen;
+    bool frozen, retired;
     int activation;
     btScalar deactivation_time;
     btTransform pose;
@@ -467,7 +474,9 @@ void World::restore_state(const std::string& state) {
     const BodySpec spec = read_spec(in);
     if (add_bodies) add_body(spec);
     Saved& s = saved[size_t(id)];
-    s.frozen = in.integer() != 0;
+    const std::int64_t kind = in.integer();  // 0 dynamic, 1 frozen, 2 retired
+    s.frozen = kind != 0;
+    s.retired = kind == 2;
     s.activation = int(in.integer());
     s.deactivation_time = btScalar(in.real());
     const btVector3 origin = read_bt(in);
@@ -483,16 +492,21 @@ void World::restore_state(const std::string& state) {
   w.make_engine();
   for (auto& wall : w.walls) w.world->addRigidBody(wall.get());
   w.dynamic.clear();
-  w.frozen_count = 0;
+  w.frozen_count = w.retired_count = 0;
   for (BodyId id = 0; id < n; ++id) {
     const Saved& s = saved[size_t(id)];
     delete w.bodies[size_t(id)];
     btRigidBody* b = w.make_body(id, s.pose, s.v, s.omega);
     w.bodies[size_t(id)] = b;
     w.frozen[size_t(id)] = s.frozen;
+    w.retired[size_t(id)] = s.retired;
     if (s.frozen) {
       Impl::make_static(b);
-      w.world->addRigidBody(b);
+      if (s.retired) {
+        ++w.retired_count;
+      } else {
+        w.world->addRigidBody(b);
+      }
       ++w.frozen_count;
       w.dynamic_slot[size_t(id)] = -1;
     } else {
@@ -507,6 +521,25 @@ void World::restore_state(const std::string& state) {
 
 bool World::is_frozen(BodyId id) const { return impl_->frozen[size_t(id)]; }
 int World::frozen_count() const { return impl_->frozen_count; }
+
+void World::retire(BodyId id) {
+  Impl& w = *impl_;
+  if (!w.frozen[size_t(id)] || w.retired[size_t(id)]) return;
+  w.world->removeRigidBody(w.bodies[size_t(id)]);
+  w.retired[size_t(id)] = true;
+  ++w.retired_count;
+}
+
+void World::recall(BodyId id) {
+  Impl& w = *impl_;
+  if (!w.retired[size_t(id)]) return;
+  w.world->addRigidBody(w.bodies[size_t(id)]);
+  w.retired[size_t(id)] = false;
+  --w.retired_count;
+}
+
+bool World::is_retired(BodyId id) const { return impl_->retired[size_t(id)]; }
+int World::retired_count() const { return impl_->retired_count; }
 
 const WorldSettings& World::settings() const { return impl_->settings; }
 const SolverCounters& World::solver_counters() const { return impl_->counters; }

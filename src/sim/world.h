@@ -121,6 +121,16 @@ class World {
   bool is_frozen(BodyId id) const;
   int frozen_count() const;
 
+  // Retiring takes a frozen body out of Bullet's world altogether. Bullet's per-step loops
+  // (bounding boxes, island tags, broadphase upkeep) walk every object in its world, frozen
+  // or not, so a pile of frozen colliders would still cost per step in proportion to the
+  // pile. A retired body collides with nothing: the caller must recall it (back as a frozen
+  // collider) before any body can reach it (run/freezer.h does).
+  void retire(BodyId id);  // frozen -> retired
+  void recall(BodyId id);  // retired -> frozen
+  bool is_retired(BodyId id) const;
+  int retired_count() const;
+
   // Checkpoints. save_state() writes every body (its spec, exact pose, velocities, sleep
   // state, frozen or not) and the solver counters as text. restore_state() puts that state
   // back and rebuilds Bullet's engine from it, which drops the caches no body state shows
