@@ -7,3 +7,8 @@ target_include_directories(bench_analysis PRIVATE ${VORO_INCLUDE_DIR})
 # Wall time per dropped particle as the bed grows (docs/performance.md); needs CLI11 only.
 add_executable(bench_scale scale_bench.cpp)
 target_link_libraries(bench_scale PRIVATE packsim_core packsim_sim_float CLI11::CLI11)
+
+# Bullet's task schedulers as linked, and btDiscreteDynamicsWorld vs btDiscreteDynamicsWorldMt
+# on a resting block of spheres (bench/bullet-threads.md); plain Bullet, no packsim code.
+add_executable(bench_bullet_threads bullet_threads.cpp)
+target_link_libraries(bench_bullet_threads PRIVATE PkgConfig::BULLET CLI11::CLI11)
