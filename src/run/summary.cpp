@@ -36,7 +36,8 @@ nlohmann::json make_summary(const ScenarioSpec& spec, const RunResult& r, const 
   j["solver_rows"] = {{"contact", r.solver.contact_rows},
                       {"friction", r.solver.friction_rows},
                       {"rolling_friction", r.solver.rolling_friction_rows},
-                      {"solver_calls", r.solver.solver_calls}};
+                      {"solver_calls", r.solver.solver_calls},
+                      {"dynamic_body_steps", r.solver.dynamic_body_steps}};
   nlohmann::json types = nlohmann::json::array();
   for (size_t i = 0; i < spec.materials.size(); ++i) {
     types.push_back({{"type", i + 1}, {"material", spec.materials[i].name}});

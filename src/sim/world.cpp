@@ -256,6 +256,7 @@ void World::step() {
   // maxSubSteps = 0: exactly one internal step of h per call, no interpolation, no
   // accumulator round-off that could occasionally add or drop a substep.
   for (int i = 0; i < impl_->settings.substeps; ++i) impl_->world->stepSimulation(btScalar(h), 0);
+  impl_->counters.dynamic_body_steps += std::uint64_t(impl_->settings.substeps) * impl_->dynamic.size();
 }
 
 int World::body_count() const { return int(impl_->bodies.size()); }
@@ -424,6 +425,7 @@ std::string World::save_state() const {
   out.word("world").integer(body_count()).word(bullet_precision());
   out.integer(std::int64_t(w.counters.contact_rows)).integer(std::int64_t(w.counters.friction_rows));
   out.integer(std::int64_t(w.counters.rolling_friction_rows)).integer(std::int64_t(w.counters.solver_calls));
+  out.integer(std::int64_t(w.counters.dynamic_body_steps));
   out.newline();
   for (BodyId id = 0; id < body_count(); ++id) {
     const btRigidBody* b = w.bodies[size_t(id)];
@@ -456,6 +458,7 @@ void World::restore_state(const std::string& state) {
   counters.friction_rows = std::uint64_t(in.integer());
   counters.rolling_friction_rows = std::uint64_t(in.integer());
   counters.solver_calls = std::uint64_t(in.integer());
+  counters.dynamic_body_steps = std::uint64_t(in.integer());
   const bool add_bodies = body_count() == 0;
   if (!add_bodies && n != body_count()) {
     throw std::runtime_error("checkpoint holds " + std::to_string(n) + " bodies, the world " +

@@ -77,6 +77,9 @@ struct SolverCounters {
   std::uint64_t friction_rows = 0;
   std::uint64_t rolling_friction_rows = 0;
   std::uint64_t solver_calls = 0;
+  // Bodies not frozen, summed over Bullet steps: the work Bullet integrates and solves
+  // (docs/performance.md divides Bullet's time by it).
+  std::uint64_t dynamic_body_steps = 0;
 };
 
 using BodyId = int;  // dense, in order of creation
