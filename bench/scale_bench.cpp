@@ -115,6 +115,9 @@ int main(int argc, char** argv) {
   std::printf("total wall %.1f s for %d particles (%s); %lld steps, %.1f s simulated, %.1f s skipped\n",
               timer.total_s(), result.particles, packsim::to_string(result.status),
               static_cast<long long>(result.steps), result.simulated_s, result.skipped_s);
+  const double body_steps = double(result.solver.dynamic_body_steps);
+  std::printf("%.0f dynamic body-steps (%.1f bodies per step on average): %.2f us of wall per body-step, all costs\n",
+              body_steps, body_steps / std::max<std::int64_t>(1, result.steps), 1e6 * timer.total_s() / std::max(1.0, body_steps));
   std::printf("peak resident memory %.1f MiB; %.2f KiB per particle above the %.1f MiB before the run\n",
               rss_kib / 1024.0, double(rss_kib - rss_before_kib) / std::max(1, result.particles),
               rss_before_kib / 1024.0);
