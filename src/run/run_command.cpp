@@ -18,6 +18,7 @@
 #include "run/run_driver.h"
 #include "io/atomic_file.h"
 #include "io/lammps_dump.h"
+#include "run/alignment_tracker.h"
 #include "run/checkpoint_file.h"
 #include "run/run_writer.h"
 #include "scenario/scenario_writer.h"
@@ -167,6 +168,11 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   observers.add(&writer);
   observers.add(&progress);
   if (extension) observers.add(extension.get());
+  std::optional<AlignmentTracker> alignment;
+  if (run.spec.particles.shape == ParticleShape::Cube && run.spec.output.alignment_every > 0) {
+    alignment.emplace(dir, run.spec, run.container, resuming);
+    observers.add(&*alignment);
+  }
   if (checkpoint) {
     std::printf("resuming %s from its checkpoint (written after %.6g s of wall time)\n", dir.c_str(),
                 checkpoint->wall_seconds);
@@ -179,6 +185,10 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   info.wall_seconds = writer.wall_seconds();
   info.exit_status = result.status == RunStatus::Interrupted ? kExitInterrupted : kExitOk;
   const PackingAnalysis analysis = analyze_packing(result.final_snapshot, run.spec, run.container);
+  if (alignment) {
+    alignment->finish(result.final_snapshot);
+    info.extra_sections["alignment_over_time"] = alignment->summary_json();
+  }
   writer.finish(result, info, analysis);
   if (extension) extension->finish(result);
   // A finished run has nothing to resume; an interrupted one keeps its checkpoint.
@@ -192,8 +202,9 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
               result.particles, run.spec.particles.count, result.simulated_s, result.skipped_s,
               static_cast<long long>(result.steps), info.wall_seconds, to_string(result.status));
   print_analysis_line(analysis);
-  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s%s%s%s\n", dir.c_str(),
+  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s%s%s%s%s\n", dir.c_str(),
               analysis.spheres ? " fcc_vs_height.csv" : "", analysis.hsp ? " efficiency.csv" : "",
+              alignment ? " alignment.csv dice_alignment.csv healing.csv" : "",
               run.spec.output.trajectory_interval_s > 0 ? " trajectory.dump" : "",
               extension ? extension->files().c_str() : "");
   return info.exit_status;

@@ -192,7 +192,7 @@ class Loop {
   // Continues from a checkpoint instead of from an empty container.
   void resume(const std::string& state) {
     restore(state);
-    observer_.on_resume(s_.render_frames);
+    observer_.on_resume(s_.render_frames, s_.t_s);
   }
 
   RunResult run() {
@@ -215,6 +215,7 @@ class Loop {
             s_.batches != s_.checkpoint_batches) {
           checkpoint_pass();
         }
+        if (alignment_due()) observer_.on_batch(take_snapshot(world_, container_, s_.steps, s_.t_s));
         s_.feeding = feed_batch();
         s_.next_feed_s += spec_.feed.interval_s;
       }
@@ -299,6 +300,12 @@ class Loop {
     feeder_.restore_state(sections.at("feeder"));
     world_.restore_state(sections.at("world"));
     freezer_.restore_state(sections.at("freezer"), world_);
+  }
+
+  // Dice over time: the bed every output.alignment_every batches (after the first).
+  bool alignment_due() const {
+    const int every = spec_.output.alignment_every;
+    return spec_.particles.shape == ParticleShape::Cube && every > 0 && s_.batches > 0 && s_.batches % every == 0;
   }
 
   // Adds the next batch; false when feeding is over (all fed, or the container is full).

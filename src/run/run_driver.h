@@ -41,11 +41,15 @@ class RunObserver {
   // Every render.interval of simulated time when the scenario sets it (render/frame_recorder.h).
   virtual void on_render_frame(const Snapshot&) {}
   virtual void on_progress(const RunProgress&) {}
+  // Every output.alignment_every batches of dice, just before the next batch is fed: the
+  // packing the batch will land on (run/alignment_tracker.h).
+  virtual void on_batch(const Snapshot&) {}
   // At every checkpoint pass (output.checkpoint_every batches): the complete state of the
   // run as text, from which run_simulation(..., resume_state) continues exactly.
   virtual void on_checkpoint(const std::string& state) {}
-  // A resumed run starts; `render_frames` on_render_frame calls were made before the checkpoint.
-  virtual void on_resume(int render_frames) {}
+  // A resumed run starts at simulated time `t_s`; `render_frames` on_render_frame calls were
+  // made before the checkpoint.
+  virtual void on_resume(int render_frames, double t_s) {}
 };
 
 enum class RunStatus { Settled, TimeReached, TimeLimit, Interrupted, ContainerFull };

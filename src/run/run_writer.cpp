@@ -98,6 +98,7 @@ void RunWriter::finish(const RunResult& result, const RunInfo& info, const Packi
   if (analysis.hsp) write_file_atomically(dir_ + "/efficiency.csv", efficiency_csv(analysis));
   nlohmann::json summary = make_summary(spec_, result, info);
   summary["analysis"] = analysis_json(analysis);
+  for (const auto& [name, section] : info.extra_sections.items()) summary[name] = section;
   write_file_atomically(dir_ + "/summary.json", summary.dump(2) + "\n");
 }
 

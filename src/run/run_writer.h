@@ -17,6 +17,7 @@ struct RunInfo {
   std::string resolved_toml;  // scenario.resolved.toml content
   double wall_seconds = 0;
   int exit_status = 0;
+  nlohmann::json extra_sections = nlohmann::json::object();  // more top-level summary.json objects
 };
 
 class RunWriter : public RunObserver {
@@ -58,7 +59,8 @@ class ObserverList : public RunObserver {
   void on_render_frame(const Snapshot& s) override { for (auto* o : observers_) o->on_render_frame(s); }
   void on_progress(const RunProgress& p) override { for (auto* o : observers_) o->on_progress(p); }
   void on_checkpoint(const std::string& s) override { for (auto* o : observers_) o->on_checkpoint(s); }
-  void on_resume(int frames) override { for (auto* o : observers_) o->on_resume(frames); }
+  void on_batch(const Snapshot& s) override { for (auto* o : observers_) o->on_batch(s); }
+  void on_resume(int frames, double t_s) override { for (auto* o : observers_) o->on_resume(frames, t_s); }
 
  private:
   std::vector<RunObserver*> observers_;

@@ -157,11 +157,12 @@ void visit_stop(V& v, S& s, const ParticlesSpec& particles) {
 }
 
 template <class V, class O>
-void visit_output(V& v, O& o) {
+void visit_output(V& v, O& o, const ParticlesSpec& particles) {
   v.number("trajectory_interval", o.trajectory_interval_s, Key::in("s"));
   v.number("timeseries_interval", o.timeseries_interval_s, Key::in("s"));
   v.integer("checkpoint_every", o.checkpoint_every, Key{});
   v.number("checkpoint_interval", o.checkpoint_interval_s, Key::in("s").used_if(o.checkpoint_every > 0));
+  v.integer("alignment_every", o.alignment_every, Key{}.used_if(particles.shape == ParticleShape::Cube));
 }
 
 template <class V, class R>
@@ -188,7 +189,7 @@ void visit_scenario(V& v, Spec& s) {
   v.section("feed", [&] { visit_feed(v, s.feed); });
   v.section("solver", [&] { visit_solver(v, s.solver, s.particles); });
   v.section("stop", [&] { visit_stop(v, s.stop, s.particles); });
-  v.section("output", [&] { visit_output(v, s.output); });
+  v.section("output", [&] { visit_output(v, s.output, s.particles); });
   v.section("render", [&] { visit_render(v, s.render); });
 }
 

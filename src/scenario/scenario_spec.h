@@ -105,6 +105,9 @@ struct OutputSpec {
   // time have passed since the last one.
   int checkpoint_every = 100;
   double checkpoint_interval_s = 600.0;
+  // Dice: every this many batches (just before the next is fed) the packing is analysed and
+  // a row goes to alignment.csv (run/alignment_tracker.h); 0 = never. Cubes only.
+  int alignment_every = 1;
 };
 
 // Frames rendered during the run (render/frame_recorder.h). Without `interval_s` nothing is

@@ -212,6 +212,7 @@ void validate(const ScenarioSpec& spec, Diagnostics& diag) {
   c.at_least("output.trajectory_interval", spec.output.trajectory_interval_s, 0);
   c.greater("output.timeseries_interval", spec.output.timeseries_interval_s, 0);
   c.at_least("output.checkpoint_every", spec.output.checkpoint_every, 0);
+  c.at_least("output.alignment_every", spec.output.alignment_every, 0);
   c.at_least("output.checkpoint_interval", spec.output.checkpoint_interval_s, 0);
   check_render(c, spec.render);
 }

@@ -28,23 +28,16 @@ const std::string kCheckpointed =
 
 nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_text(path)); }
 
-TEST(Resume, KilledRunEndsExactlyAsTheUninterruptedOne) {
-  TempDir dir;
-  write_text(dir.file("s.toml"), kCheckpointed);
-  const CommandResult whole = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("whole"));
-  ASSERT_EQ(whole.exit_status, 0) << whole.output;
-  EXPECT_FALSE(file_exists(dir.file("whole/checkpoint.txt"))) << "a finished run keeps no checkpoint";
-
-  const std::string killed = dir.file("killed");
+// Starts `packsim run SCENARIO --out OUT` and kills it hard a little after its first
+// checkpoint, so that rows and frames written after the checkpoint exist and the resume must
+// cut them back.
+void kill_after_first_checkpoint(const std::string& scenario, const std::string& killed) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(PACKSIM_BIN, PACKSIM_BIN, "run", dir.file("s.toml").c_str(), "--out", killed.c_str(),
-          static_cast<char*>(nullptr));
+    execl(PACKSIM_BIN, PACKSIM_BIN, "run", scenario.c_str(), "--out", killed.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Kill it hard a little after its first checkpoint, so that rows and frames written after
-  // the checkpoint exist and the resume must cut them back.
   for (int i = 0; i < 3000 && !file_exists(killed + "/checkpoint.txt"); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -54,6 +47,18 @@ TEST(Resume, KilledRunEndsExactlyAsTheUninterruptedOne) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed: nothing was tested";
   ASSERT_FALSE(file_exists(killed + "/summary.json"));
+}
+
+TEST(Resume, KilledRunEndsExactlyAsTheUninterruptedOne) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kCheckpointed);
+  const CommandResult whole = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("whole"));
+  ASSERT_EQ(whole.exit_status, 0) << whole.output;
+  EXPECT_FALSE(file_exists(dir.file("whole/checkpoint.txt"))) << "a finished run keeps no checkpoint";
+
+  const std::string killed = dir.file("killed");
+  kill_after_first_checkpoint(dir.file("s.toml"), killed);
+  if (HasFatalFailure()) return;
 
   const CommandResult resumed = run_packsim("run --resume " + killed);
   ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
@@ -66,6 +71,30 @@ TEST(Resume, KilledRunEndsExactlyAsTheUninterruptedOne) {
   EXPECT_EQ(a["steps"], b["steps"]);
   EXPECT_EQ(a["solver_rows"], b["solver_rows"]);
   EXPECT_EQ(a["freezes"], b["freezes"]);
+}
+
+TEST(Resume, KilledDiceRunEndsWithTheSameAlignmentHistory) {
+  // Dice log their alignment every batch (alignment.csv, dice_alignment.csv, healing.csv):
+  // the resume cuts those back to the checkpoint as well and replays their events.
+  TempDir dir;
+  write_text(dir.file("s.toml"), "seed = 3\n"
+                                 "[container]\nkind = \"corner\"\nedge = 0.15\n"
+                                 "[particles]\nshape = \"cube\"\ncount = 16\nedge = 0.016\nrounding = 0.0016\n"
+                                 "[feed]\ninterval = 0.5\nspeed = 1.0\nspin = 20.0\n"
+                                 "[solver]\ntimestep = 0.0005\niterations = 20\n"
+                                 "[output]\ncheckpoint_every = 4\ncheckpoint_interval = 0\n");
+  const CommandResult whole = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("whole"));
+  ASSERT_EQ(whole.exit_status, 0) << whole.output;
+  const std::string killed = dir.file("killed");
+  kill_after_first_checkpoint(dir.file("s.toml"), killed);
+  if (HasFatalFailure()) return;
+  const CommandResult resumed = run_packsim("run --resume " + killed);
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
+  for (const char* file : {"packing.dump", "timeseries.csv", "alignment.csv", "dice_alignment.csv", "healing.csv"}) {
+    EXPECT_EQ(read_text(killed + "/" + file), read_text(dir.file("whole/") + file)) << file << " differs";
+  }
+  EXPECT_EQ(read_json(dir.file("whole/summary.json"))["alignment_over_time"],
+            read_json(killed + "/summary.json")["alignment_over_time"]);
 }
 
 TEST(Resume, RefusesWhatItCannotContinue) {
