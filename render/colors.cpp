@@ -91,7 +91,7 @@ std::vector<Rgb> ramp(const std::vector<double>& values, double& lo, double& hi)
 
 }  // namespace
 
-ParticleColors particle_colors(const DumpFrame& frame, const ColorChoice& choice) {
+ParticleColors particle_colors(const DumpFrame& frame, const ColorChoice& choice, const std::vector<bool>& drawn) {
   const auto& particles = frame.snapshot.particles;
   ParticleColors out;
   ColorBy by = choice.by;
@@ -110,10 +110,10 @@ ParticleColors particle_colors(const DumpFrame& frame, const ColorChoice& choice
             "--dump); the dump has: " + column_list(frame));
       }
       std::array<int, 5> counts{};
-      for (double s : it->second) {
-        const int k = static_cast<int>(std::lround(s));
+      for (std::size_t i = 0; i < it->second.size(); ++i) {
+        const int k = static_cast<int>(std::lround(it->second[i]));
         out.rgb.push_back(structure_color(k));
-        ++counts[k >= 0 && k < 5 ? k : 0];
+        if (drawn.empty() || drawn[i]) ++counts[k >= 0 && k < 5 ? k : 0];
       }
       char buf[200];
       std::snprintf(buf, sizeof buf, "structure: other %d white, fcc %d green, hcp %d red, bcc %d blue, ico %d gold",

@@ -43,6 +43,8 @@ struct ParticleColors {
 };
 
 // Throws std::invalid_argument naming the missing column and the columns there are.
-ParticleColors particle_colors(const DumpFrame& frame, const ColorChoice& choice);
+// `drawn` (one flag per particle; empty = all) limits the legend's counts to the particles
+// actually drawn, e.g. those a clip plane keeps; every particle still gets a colour.
+ParticleColors particle_colors(const DumpFrame& frame, const ColorChoice& choice, const std::vector<bool>& drawn = {});
 
 }  // namespace packsim::render

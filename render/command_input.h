@@ -26,9 +26,15 @@ DumpFrame read_dump_frame(const std::string& path, int index = -1);
 std::optional<PreparedRun> scenario_for_dump(const std::string& dump_path, const std::optional<std::string>& scenario_path,
                                              const std::vector<std::string>& sets, std::string* used_path = nullptr);
 
-// An output file can be written: its folder exists and is writable, and the file does not
-// exist unless `force`. `option` names the option in the message ("-o").
-void check_output_file(const std::string& path, bool force, const std::string& option);
+// An output file can be written: its name ends in `extension` (when given), its folder
+// exists and is writable, and the file does not exist unless `force`. `option` names the
+// option in the message ("-o").
+void check_output_file(const std::string& path, bool force, const std::string& option,
+                       const std::string& extension = "");
+
+// A file can be created in `folder`: tried by creating and removing a probe file, since
+// access(W_OK) says yes to root even on read-only or virtual file systems.
+bool folder_is_writable(const std::string& folder);
 
 // "WIDTHxHEIGHT" in pixels, each 16 ... 8192. `option` names the option in the message.
 void parse_size(const std::string& text, const std::string& option, int& width_px, int& height_px);

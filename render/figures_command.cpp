@@ -42,7 +42,7 @@ int figures_command(const FiguresOptions& options) {
   // Nothing is replaced without --force; every file is checked before any is written.
   if (fs::exists(out)) {
     if (!fs::is_directory(out)) bad_input("-o", "'" + out + "' exists and is not a folder");
-    if (::access(out.c_str(), W_OK) != 0) bad_input("-o", "cannot write into '" + out + "': not writable");
+    if (!folder_is_writable(out)) bad_input("-o", "cannot write into '" + out + "': not writable");
     for (const Figure& f : figures) {
       for (const char* ext : {".dat", ".gp", ".png"}) {
         const std::string path = out + "/" + f.name + ext;
@@ -55,7 +55,7 @@ int figures_command(const FiguresOptions& options) {
     if (!fs::is_directory(parent)) {
       bad_input("-o", "cannot write '" + out + "': folder '" + parent.string() + "' does not exist");
     }
-    if (::access(parent.c_str(), W_OK) != 0) {
+    if (!folder_is_writable(parent.string())) {
       bad_input("-o", "cannot write '" + out + "': folder '" + parent.string() + "' is not writable");
     }
   }

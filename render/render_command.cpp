@@ -38,14 +38,18 @@ int render_command(const RenderOptions& options) {
   if (options.supersample < 1 || options.supersample > 4) {
     bad_input(kWhere, "--supersample must be 1 ... 4 (got " + std::to_string(options.supersample) + ")");
   }
-  check_output_file(options.out, options.force, "-o");
+  check_output_file(options.out, options.force, "-o", ".png");
   const DumpFrame frame = read_dump_frame(options.dump_path, options.frame);
   std::string scenario_used;
   const std::optional<PreparedRun> run =
       scenario_for_dump(options.dump_path, options.scenario_path, options.sets, &scenario_used);
+  std::vector<bool> drawn;  // the legend counts what is drawn
+  if (clip) {
+    for (const ParticleRecord& p : frame.snapshot.particles) drawn.push_back(clip->keeps(p.position_m));
+  }
   ParticleColors colors;
   try {
-    colors = particle_colors(frame, color);
+    colors = particle_colors(frame, color, drawn);
   } catch (const std::invalid_argument& e) {
     bad_input(options.dump_path, e.what());
   }

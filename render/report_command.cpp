@@ -176,7 +176,7 @@ const char* kStyle =
 int report_command(const ReportOptions& options) {
   const RunOutputs run = read_run_outputs(options.run_dir);
   const std::string out = options.out ? *options.out : options.run_dir + "/report.html";
-  check_output_file(out, options.force, "-o");
+  check_output_file(out, options.force, "-o", ".html");
   const std::string dump = options.run_dir + "/packing.dump";
   const DumpFrame frame = read_dump_frame(dump);
   const std::optional<PreparedRun> prepared = scenario_for_dump(dump, std::nullopt, {});

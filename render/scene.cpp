@@ -77,7 +77,7 @@ Scene build_scene(const Snapshot& snapshot, const std::vector<Rgb>& colors, cons
     sizes.push_back(sphere ? 2 * p.radius_m : 2 * p.half_extents_m.maxCoeff());
     scene.extent.points_m.push_back(p.position_m);
     scene.extent.reach_m.push_back(reach);
-    if (clip && clip->normal.dot(p.position_m) > clip->offset_m) continue;
+    if (clip && !clip->keeps(p.position_m)) continue;
     if (sphere) {
       scene.spheres.push_back({p.position_m, p.radius_m, colors[i]});
     } else if (p.half_extents_m.minCoeff() > 0) {

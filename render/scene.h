@@ -37,6 +37,7 @@ struct DieInstance {
 struct ClipPlane {
   Eigen::Vector3d normal{1, 0, 0};  // unit
   double offset_m = 0;
+  bool keeps(const Eigen::Vector3d& centre_m) const { return normal.dot(centre_m) <= offset_m; }
 };
 
 // "x<V", "x>V" (also y, z), or "A,B,C<V" / "A,B,C>V" for the plane A x + B y + C z = V,

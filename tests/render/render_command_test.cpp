@@ -40,6 +40,20 @@ TEST(RenderCommand, WritesAPngOfTheAskedSizeAndSaysWhatItDrew) {
   EXPECT_NE(r.output.find("container: tetra1"), std::string::npos) << r.output;
 }
 
+TEST(RenderCommand, AClippedLegendCountsOnlyTheParticlesDrawn) {
+  Files f;
+  const CommandResult r = run_packsim("render " + f.dump + " --scenario " + f.scenario +
+                                      " --size 64x48 --clip 'z<0.012' -o " + f.dir.file("a.png"));
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const std::size_t at = r.output.find(" spheres");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const std::size_t from = r.output.rfind(' ', at - 1) + 1;
+  const std::string drawn = r.output.substr(from, at - from);
+  ASSERT_LT(std::stoi(drawn), 35) << r.output;
+  ASSERT_GT(std::stoi(drawn), 0) << r.output;
+  EXPECT_NE(r.output.find("fcc " + drawn + " green"), std::string::npos) << r.output;
+}
+
 TEST(RenderCommand, TwoRunsWriteIdenticalBytes) {
   Files f;
   for (const char* name : {"a.png", "b.png"}) {
@@ -103,6 +117,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadRender{"BadCamera", "DUMP --view front -o DIR/out.png", "--view: expected top, side, iso or az=DEG,el=DEG"},
         BadRender{"UnwritableOutput", "DUMP -o /nonexistent/folder/out.png", "folder '/nonexistent/folder' does not exist"},
         BadRender{"OutputIsAFolder", "DUMP -o DIR", "is a directory"},
+        BadRender{"OutputIsNotAPng", "DUMP -o DIR/out.jpg", "expected a file name ending in .png (got '"},
+        // /proc refuses new files even to root, for whom access(W_OK) says yes.
+        BadRender{"FolderRefusesFiles", "DUMP -o /proc/out.png", "folder '/proc' is not writable"},
         BadRender{"BadSize", "DUMP --size 10x10 -o DIR/out.png", "expected WIDTHxHEIGHT in pixels, each 16 ... 8192"},
         BadRender{"UnknownColumn", "DUMP --color-by nosuch -o DIR/out.png", "(got 'nosuch'; the dump has: id type x"},
         BadRender{"NoStructureColumn", "DIR/plain.dump --color-by structure -o DIR/out.png",

@@ -113,7 +113,7 @@ TEST(ReportCommand, HeadlessChromiumShowsAPageThatIsNotBlank) {
   SmallRun run;
   ASSERT_EQ(run_packsim("report " + run.path).exit_status, 0);
   const std::string shot = run.dir.file("shot.png");
-  const std::string command = browser + " --headless --no-sandbox --disable-gpu --window-size=1200,1600 --screenshot=" +
+  const std::string command = browser + " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --window-size=1200,6000 --screenshot=" +
                               shot + " file://" + run.path + "/report.html > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0);
   const Image image = read_png(shot);
@@ -124,7 +124,7 @@ TEST(ReportCommand, HeadlessChromiumShowsAPageThatIsNotBlank) {
     coloured += std::abs(r - g) > 30 || std::abs(g - b) > 30;
   }
   EXPECT_GT(dark, 2000);      // text
-  EXPECT_GT(coloured, 2000);  // renders and plots
+  EXPECT_GT(coloured, 2000);  // renders and plots (the window is tall enough to reach the plots)
 }
 
 TEST(ReportCommand, BadInputWritesNothing) {
