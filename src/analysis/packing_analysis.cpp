@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "analysis/adaptive_cna.h"
+#include "analysis/bulk_solid_fraction.h"
 #include "analysis/cube_alignment.h"
 #include "analysis/hsp_formulas.h"
 #include "analysis/ideal_lattice.h"
@@ -207,6 +208,12 @@ PackingAnalysis analyze_packing(const Snapshot& s, const ScenarioSpec& spec, con
   a.max_wall_overlap_d = audit.max_wall_overlap_d;
   a.escaped = audit.escaped;
   if (a.particles == 0) return a;
+  if (spec.container.kind == ContainerKind::Box) {
+    if (const std::optional<Aabb> bulk = bulk_region(s, container.bounds_m(), a.size_m)) {
+      const double rounding_m = a.spheres ? 0.0 : spec.particles.rounding_m;
+      a.bulk_solid_fraction = solid_fraction_in(s, *bulk, rounding_m, a.size_m / kBulkCellsPerSize);
+    }
+  }
   if (a.spheres) {
     analyze_spheres(a, s, spec, container, audit);
   } else {
@@ -250,6 +257,7 @@ nlohmann::json analysis_json(const PackingAnalysis& a) {
   j["aligned_fraction_10deg"] = a.spheres ? null : nlohmann::json(a.aligned_fraction_10deg);
   j["on_node_fraction"] = a.spheres ? null : nlohmann::json(a.on_node_fraction);
   j["cubatic_p4"] = a.spheres ? null : nlohmann::json(a.cubatic_p4);
+  j["bulk_solid_fraction"] = optional_json(a.bulk_solid_fraction);
   j["frame_was_found"] = a.spheres ? null : nlohmann::json(a.frame_was_found);
   j["found_vs_told_deg"] = a.spheres || a.found_vs_told_deg < 0 ? null : nlohmann::json(a.found_vs_told_deg);
   return j;

@@ -84,6 +84,8 @@ struct PackingAnalysis {
   // Cubes.
   double aligned_fraction_5deg = 0, aligned_fraction_10deg = 0, on_node_fraction = 0;
   double cubatic_p4 = 0;
+  // Box containers: the solid fraction of the bulk (analysis/bulk_solid_fraction.h).
+  std::optional<double> bulk_solid_fraction;
   bool frame_was_found = false;
   double found_vs_told_deg = -1;
 };

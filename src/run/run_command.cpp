@@ -50,6 +50,7 @@ void print_analysis_line(const PackingAnalysis& a) {
     std::printf("structure: aligned %.1f %% within 5 deg, %.1f %% within 10 deg | P4 %.3f",
                 100 * a.aligned_fraction_5deg, 100 * a.aligned_fraction_10deg, a.cubatic_p4);
   }
+  if (a.bulk_solid_fraction) std::printf(" | bulk solid fraction %.3f", *a.bulk_solid_fraction);
   std::printf(" | max overlap %.3g d | escaped %d\n", a.max_overlap_d, a.escaped);
 }
 
