@@ -210,6 +210,35 @@ void World::add_wall_mesh(const TriangleMesh& mesh, const ContactMaterial& mater
   impl_->triangle_meshes.push_back(std::move(triangles));
 }
 
+namespace {
+
+// A cube with edges and corners rounded by `rounding` (internal units), outer half extents
+// `half`. btBoxShape cannot be it: its box-box contacts (btBoxBoxDetector) and its support
+// points (box-plane contacts) are those of the sharp outer box whatever its margin, so a
+// margin on a box rounds nothing (tests/sim/rounded_cube_test.cpp measured it). A convex hull
+// of the inner box's 8 corners with the rounding as its margin is the inner box swept by a
+// sphere, which is what GJK/EPA and the plane contacts then see. Without rounding the sharp
+// btBoxShape (exact box-box manifolds) is used.
+std::unique_ptr<btCollisionShape> make_cube_shape(const btVector3& half, btScalar rounding) {
+  if (rounding <= 0) {
+    auto box = std::make_unique<btBoxShape>(half);
+    box->setMargin(0);
+    return box;
+  }
+  auto hull = std::make_unique<btConvexHullShape>();
+  const btVector3 inner = half - btVector3(rounding, rounding, rounding);
+  for (int corner = 0; corner < 8; ++corner) {
+    hull->addPoint(btVector3(corner & 1 ? inner.x() : -inner.x(), corner & 2 ? inner.y() : -inner.y(),
+                             corner & 4 ? inner.z() : -inner.z()),
+                   false);
+  }
+  hull->recalcLocalAabb();
+  hull->setMargin(rounding);
+  return hull;
+}
+
+}  // namespace
+
 BodyId World::add_body(const BodySpec& spec) {
   Impl& w = *impl_;
   std::unique_ptr<btCollisionShape> shape;
@@ -218,12 +247,8 @@ BodyId World::add_body(const BodySpec& spec) {
     radius_internal = spec.radius_m / w.L;
     shape = std::make_unique<btSphereShape>(btScalar(radius_internal));
   } else {
-    // btBoxShape keeps its outer half extents when the margin changes: the box is the
-    // inner box grown by a sphere of radius `margin`, i.e. edges rounded by the margin.
-    auto box = std::make_unique<btBoxShape>(to_bt(spec.half_extents_m, w.L));
-    box->setMargin(btScalar(spec.rounding_m / w.L));
+    shape = make_cube_shape(to_bt(spec.half_extents_m, w.L), btScalar(spec.rounding_m / w.L));
     radius_internal = spec.half_extents_m.minCoeff() / w.L;
-    shape = std::move(box);
   }
   const BodyId id = BodyId(w.bodies.size());
   w.specs.push_back(spec);

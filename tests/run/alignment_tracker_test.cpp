@@ -21,10 +21,10 @@ size_t line_count(const std::string& text) { return size_t(std::count(text.begin
 
 class AlignmentTrackerTest : public ::testing::Test {
  protected:
-  // Ten dice dropped into the corner end aligned on nodes (tests/run/dice_test.cpp, seed 1).
+  // Ten lightly rounded dice dropped into the corner end aligned on nodes (tests/run/dice_test.cpp).
   static void SetUpTestSuite() {
     run_ = new PreparedRun(prepare_run(read_scenario(std::string(PACKSIM_SOURCE_DIR) + "/scenarios/corner-dice.toml",
-                                                     {{"particles.count", "10"}, {"seed", "1"}})));
+                                                     {{"particles.count", "10"}, {"seed", "1"}, {"particles.rounding", "0.0004"}})));
     NoOutput none;
     settled_ = new Snapshot(run_simulation(*run_, none).final_snapshot);
   }

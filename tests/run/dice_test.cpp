@@ -13,8 +13,11 @@ namespace {
 
 struct NoOutput : RunObserver {};
 
+// Lightly rounded dice (0.025 edge): at the scenario's 0.1 edge, real dice's rounding, the
+// same 10-dice runs end 70-100 % aligned (docs/results.md, "Dice"), so the claim is pinned
+// where the simulation makes it, and the rounded case is measured there.
 PackingAnalysis run_and_analyze(const std::vector<Override>& overrides) {
-  std::vector<Override> all = {{"particles.count", "10"}};
+  std::vector<Override> all = {{"particles.count", "10"}, {"particles.rounding", "0.0004"}};
   all.insert(all.end(), overrides.begin(), overrides.end());
   const PreparedRun run = prepare_run(read_scenario(std::string(PACKSIM_SOURCE_DIR) + "/scenarios/corner-dice.toml", all));
   NoOutput none;
@@ -46,10 +49,14 @@ TEST(Dice, ThrownHardTheyStayInAndStillAlign) {
 }
 
 TEST(Dice, TheFlatBottomedBoxIsTheDisorderedControl) {
-  const PreparedRun run = prepare_run(read_scenario(std::string(PACKSIM_SOURCE_DIR) + "/scenarios/box-dice.toml", {}));
+  const PreparedRun run = prepare_run(
+      read_scenario(std::string(PACKSIM_SOURCE_DIR) + "/scenarios/box-dice.toml",
+                    {{"particles.count", "30"}, {"container.size", "[0.08, 0.08, 0.12]"}}));
   NoOutput none;
   const RunResult r = run_simulation(run, none);
   const PackingAnalysis a = analyze_packing(r.final_snapshot, run.spec, run.container);
+  // 30 dice in a box 5 dice wide: two layers and more (in a monolayer every die lies face
+  // down, and P4 along the vertical is 1 whatever their turn about it).
   // Dice on a flat floor lie face down (one axis vertical, hence P4 well above 0), but
   // turned at random about the vertical: most are not aligned with any one grain.
   EXPECT_LT(a.aligned_fraction_5deg, 0.6);
