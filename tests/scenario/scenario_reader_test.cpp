@@ -83,6 +83,7 @@ trajectory_interval = 0.1
 timeseries_interval = 0.02
 checkpoint_every = 7
 checkpoint_interval = 30
+alignment_every = 2
 
 [render]
 interval = 0.5
@@ -175,6 +176,7 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(s.output.timeseries_interval_s, 0.02);
   EXPECT_EQ(s.output.checkpoint_every, 7);
   EXPECT_EQ(s.output.checkpoint_interval_s, 30.0);
+  EXPECT_EQ(s.output.alignment_every, 2);
   EXPECT_EQ(s.render.interval_s, 0.5);
   EXPECT_EQ(s.render.view, "top");
   EXPECT_EQ(s.render.color_by, "height");
