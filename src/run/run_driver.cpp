@@ -10,6 +10,7 @@
 
 #include "feeders/random_drop_feeder.h"
 #include "io/exact_text.h"
+#include "run/wall_motion.h"
 #include "run/freezer.h"
 
 namespace packsim {
@@ -39,6 +40,7 @@ WorldSettings world_settings(const ScenarioSpec& spec) {
   w.sleep_angular_rad_per_s = spec.solver.sleep_angular_rad_per_s.value();
   w.sleep_time_s = spec.solver.sleep_time_s;
   w.ccd = spec.solver.ccd;
+  w.moving_walls = spec.vibration.amplitude_m.has_value();
   return w;
 }
 
@@ -49,9 +51,12 @@ Snapshot take_snapshot(const World& world, const Container& container, std::int6
   s.box_lo_m = container.bounds_m().lo;
   s.box_hi_m = container.bounds_m().hi;
   s.particles.reserve(world.body_count());
+  // Positions in the container's frame: a vibrated container is drawn and analysed at rest.
+  const Eigen::Vector3d wall_offset = world.wall_offset_m();
   for (BodyId id = 0; id < world.body_count(); ++id) {
     const BodySpec& spec = world.spec(id);
-    const BodyState state = world.state(id);
+    BodyState state = world.state(id);
+    state.position_m -= wall_offset;
     ParticleRecord p;
     p.id = id + 1;
     p.type = spec.type;
@@ -178,6 +183,7 @@ class Loop {
         world_(world_settings(run.spec)),
         feeder_(run.spec, run.container),
         freezer_(freeze_settings(run.spec)),
+        wall_motion_(run.spec.vibration),
         dt_(run.spec.solver.timestep_s),
         size_m_(particle_size_m(run.spec.particles)) {
     if (container_.is_convex()) {
@@ -252,6 +258,7 @@ class Loop {
           continue;
         }
       }
+      if (wall_motion_.present()) world_.move_walls_to(wall_motion_.offset_m(s_.t_s + dt_));
       world_.step();
       ++s_.steps;
       s_.t_s += dt_;
@@ -300,6 +307,7 @@ class Loop {
     feeder_.restore_state(sections.at("feeder"));
     world_.restore_state(sections.at("world"));
     freezer_.restore_state(sections.at("freezer"), world_);
+    if (wall_motion_.present()) world_.place_walls_at(wall_motion_.offset_m(s_.t_s));
   }
 
   // Dice over time: the bed every output.alignment_every batches (after the first).
@@ -314,15 +322,19 @@ class Loop {
     FeedContext context;
     context.particle_clearance_m = feeder_.bounding_radius_m();
     context.particle_positions_m.reserve(world_.body_count());
+    const Eigen::Vector3d wall_offset = world_.wall_offset_m();  // feeding is planned at rest
     for (BodyId id = 0; id < world_.body_count(); ++id) {
-      context.particle_positions_m.push_back(world_.state(id).position_m);
+      context.particle_positions_m.push_back(world_.position_m(id) - wall_offset);
     }
     const std::vector<BodySpec> batch = feeder_.next_batch(std::min(remaining, spec_.feed.batch), context);
     if (batch.empty()) {
       s_.container_full = true;
       return false;
     }
-    for (const BodySpec& b : batch) world_.add_body(b);
+    for (BodySpec b : batch) {
+      b.position_m += wall_offset;
+      world_.add_body(b);
+    }
     ++s_.batches;
     return world_.body_count() < spec_.particles.count;
   }
@@ -334,7 +346,8 @@ class Loop {
     row.kinetic_energy_j = world_.kinetic_energy_j();
     row.max_speed_m_per_s = world_.max_speed_m_per_s();
     const double z0 = container_.bounds_m().lo.z();
-    for (BodyId id = 0; id < world_.body_count(); ++id) row.eg += (world_.position_m(id).z() - z0) / size_m_;
+    const double wall_z = world_.wall_offset_m().z();
+    for (BodyId id = 0; id < world_.body_count(); ++id) row.eg += (world_.position_m(id).z() - wall_z - z0) / size_m_;
     row.awake = world_.awake_count();
     row.steps = s_.steps;
     observer_.on_sample(row);
@@ -359,6 +372,7 @@ class Loop {
   World world_;
   RandomDropFeeder feeder_;
   Freezer freezer_;
+  const WallMotion wall_motion_;
   const double dt_;
   const double size_m_;
   LoopState s_;

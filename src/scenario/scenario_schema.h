@@ -178,6 +178,16 @@ void visit_render(V& v, R& r) {
   v.number("fps", r.fps, Key::in("1/s").used_if(on));
 }
 
+template <class V, class S>
+void visit_vibration(V& v, S& s) {
+  v.optional_number("amplitude", s.amplitude_m, Key::in("m").unset_means("no vibration: static walls"));
+  const bool on = s.amplitude_m.has_value();
+  v.number("frequency", s.frequency_hz, Key::in("Hz").used_if(on));
+  v.point("direction", s.direction, Key{}.used_if(on));
+  v.number("start", s.start_s, Key::in("s").used_if(on));
+  v.optional_number("stop", s.stop_s, Key::in("s").used_if(on).unset_means("until the run ends"));
+}
+
 // The whole file. Top-level keys come first: TOML puts them before any [table].
 template <class V, class Spec>
 void visit_scenario(V& v, Spec& s) {
@@ -191,6 +201,7 @@ void visit_scenario(V& v, Spec& s) {
   v.section("stop", [&] { visit_stop(v, s.stop, s.particles); });
   v.section("output", [&] { visit_output(v, s.output, s.particles); });
   v.section("render", [&] { visit_render(v, s.render); });
+  v.section("vibration", [&] { visit_vibration(v, s.vibration); });
 }
 
 // The unit declared for a dotted key ("" when dimensionless). materials.NAME.KEY is looked

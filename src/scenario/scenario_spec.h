@@ -123,6 +123,17 @@ struct RenderSpec {
   double fps = 25;                   // frames per second of the movie
 };
 
+// The container shaken as a whole: its walls move as offset(t) = A sin(2 pi f (t - start))
+// along `direction` for start <= t < stop, a kinematic body whose velocity the contacts
+// see. Without `amplitude_m` the walls are static (and cost nothing).
+struct VibrationSpec {
+  std::optional<double> amplitude_m;  // A
+  double frequency_hz = 30;           // f
+  std::array<double, 3> direction{0, 0, 1};  // normalised when used; vertical by default
+  double start_s = 0;
+  std::optional<double> stop_s;       // unset: until the run ends
+};
+
 struct ScenarioSpec {
   std::string source_file;  // the scenario file as given (for messages and relative paths)
   std::uint64_t seed = 1;
@@ -135,6 +146,7 @@ struct ScenarioSpec {
   StopSpec stop;
   OutputSpec output;
   RenderSpec render;
+  VibrationSpec vibration;
   // Where each dotted key came from (file:line:column, or "--set"); used by validate().
   std::map<std::string, SourceLoc> locations;
 };

@@ -194,6 +194,19 @@ void check_render(Checker& c, const RenderSpec& r) {
   c.greater("render.fps", r.fps, 0);
 }
 
+void check_vibration(Checker& c, const VibrationSpec& v) {
+  if (!v.amplitude_m) return;
+  c.optional_greater("vibration.amplitude", v.amplitude_m, 0);
+  c.greater("vibration.frequency", v.frequency_hz, 0);
+  c.at_least("vibration.start", v.start_s, 0);
+  c.optional_greater("vibration.stop", v.stop_s, v.start_s);
+  const double length = std::sqrt(v.direction[0] * v.direction[0] + v.direction[1] * v.direction[1] +
+                                  v.direction[2] * v.direction[2]);
+  if (!(length > 0) || !std::isfinite(length)) {
+    c.fail_at("vibration.direction", "vibration.direction", "must be a non-zero vector [x, y, z] (got a zero one)");
+  }
+}
+
 }  // namespace
 
 void validate(const ScenarioSpec& spec, Diagnostics& diag) {
@@ -215,6 +228,7 @@ void validate(const ScenarioSpec& spec, Diagnostics& diag) {
   c.at_least("output.alignment_every", spec.output.alignment_every, 0);
   c.at_least("output.checkpoint_interval", spec.output.checkpoint_interval_s, 0);
   check_render(c, spec.render);
+  check_vibration(c, spec.vibration);
 }
 
 }  // namespace packsim

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <deque>
+#include <stdexcept>
 
 #include <btBulletDynamicsCommon.h>
 
@@ -49,6 +50,7 @@ struct World::Impl {
   std::deque<btDefaultMotionState> motion_states;
   std::deque<std::unique_ptr<btCollisionShape>> shapes;
   std::deque<std::unique_ptr<btRigidBody>> walls;
+  btVector3 wall_offset{0, 0, 0}, wall_target{0, 0, 0};  // internal units
   std::deque<std::unique_ptr<btTriangleMesh>> triangle_meshes;
   std::deque<ContactData> contact_data;
   std::vector<btRigidBody*> bodies;  // dynamic bodies, index = BodyId
@@ -177,6 +179,10 @@ struct World::Impl {
   void add_static(btCollisionShape* shape, const ContactMaterial& m) {
     btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape);
     auto body = std::make_unique<btRigidBody>(info);
+    if (settings.moving_walls) {
+      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+      body->setActivationState(DISABLE_DEACTIVATION);
+    }
     apply_material(body.get(), m, make_contact_data(m, 0.0));
     world->addRigidBody(body.get());
     walls.push_back(std::move(body));
@@ -277,11 +283,59 @@ BodyId World::add_body(const BodySpec& spec) {
 }
 
 void World::step() {
-  const double h = impl_->settings.timestep_s / impl_->settings.substeps;
-  // maxSubSteps = 0: exactly one internal step of h per call, no interpolation, no
-  // accumulator round-off that could occasionally add or drop a substep.
-  for (int i = 0; i < impl_->settings.substeps; ++i) impl_->world->stepSimulation(btScalar(h), 0);
+  Impl& w = *impl_;
+  const int n = w.settings.substeps;
+  const double h = w.settings.timestep_s / n;
+  const btVector3 from = w.wall_offset;
+  for (int i = 0; i < n; ++i) {
+    const btVector3 next = i + 1 == n ? w.wall_target : from + (w.wall_target - from) * btScalar(double(i + 1) / n);
+    if (w.settings.moving_walls) {
+      // Contacts are found with the walls where they are now, and the walls move with the
+      // velocity that takes them to `next` in this substep: Bullet gives a kinematic body
+      // the velocity (transform - previous transform) / h, so the previous one is put a
+      // substep behind. Moving the walls to `next` before the step instead would make them
+      // overlap the particles by v h, which Bullet's contact solver turns into extra velocity
+      // (it launched a sphere 20 % faster than its floor: tests/sim/vibration_test.cpp).
+      for (auto& wall : w.walls) {
+        btTransform behind = wall->getWorldTransform();
+        behind.setOrigin(w.wall_offset - (next - w.wall_offset));
+        wall->setInterpolationWorldTransform(behind);
+      }
+    }
+    // maxSubSteps = 0: exactly one internal step of h per call, no interpolation, no
+    // accumulator round-off that could occasionally add or drop a substep.
+    w.world->stepSimulation(btScalar(h), 0);
+    if (w.settings.moving_walls) {
+      w.wall_offset = next;
+      for (auto& wall : w.walls) {
+        wall->getWorldTransform().setOrigin(next);
+        wall->setInterpolationWorldTransform(wall->getWorldTransform());
+      }
+    }
+  }
   impl_->counters.dynamic_body_steps += std::uint64_t(impl_->settings.substeps) * impl_->dynamic.size();
+}
+
+void World::move_walls_to(const Eigen::Vector3d& offset_m) {
+  if (!impl_->settings.moving_walls) throw std::logic_error("World::move_walls_to without WorldSettings::moving_walls");
+  impl_->wall_target = to_bt(offset_m, impl_->L);
+}
+
+void World::place_walls_at(const Eigen::Vector3d& offset_m) {
+  Impl& w = *impl_;
+  if (!w.settings.moving_walls) throw std::logic_error("World::place_walls_at without WorldSettings::moving_walls");
+  w.wall_offset = w.wall_target = to_bt(offset_m, w.L);
+  for (auto& wall : w.walls) {
+    wall->getWorldTransform().setOrigin(w.wall_offset);
+    wall->setInterpolationWorldTransform(wall->getWorldTransform());
+    wall->setLinearVelocity(btVector3(0, 0, 0));
+    wall->setInterpolationLinearVelocity(btVector3(0, 0, 0));
+  }
+}
+
+Eigen::Vector3d World::wall_offset_m() const {
+  const btVector3& o = impl_->wall_offset;
+  return Eigen::Vector3d(o.x(), o.y(), o.z()) * impl_->L;
 }
 
 int World::body_count() const { return int(impl_->bodies.size()); }
@@ -579,6 +633,7 @@ std::vector<std::string> World::active_effects() const {
   if (impl_->any_rolling) effects.push_back("rolling_friction");
   if (impl_->any_restitution) effects.push_back("restitution");
   if (impl_->any_soft) effects.push_back("soft_contact");
+  if (impl_->settings.moving_walls) effects.push_back("vibration");
   return effects;
 }
 

@@ -36,6 +36,9 @@ struct WorldSettings {
   // Continuous collision detection: a body that moves more than half its size in one step is
   // swept, so a fast particle cannot pass through a wall or a particle between two steps.
   bool ccd = true;
+  // The walls can be moved (vibration): they are kinematic bodies, whose velocity Bullet
+  // derives from each step's displacement and the contacts see. Off: static walls.
+  bool moving_walls = false;
 };
 
 // Contact properties of one body; pair values are mixed (contact_mixing.h).
@@ -98,6 +101,12 @@ class World {
 
   // One time step of settings.timestep_s (settings.substeps Bullet steps).
   void step();
+  // moving_walls only. move_walls_to: the walls reach `offset_m` (from their rest position)
+  // at the end of the next step(), moving at constant velocity through its substeps.
+  // place_walls_at: put them there now, at rest (a restored run).
+  void move_walls_to(const Eigen::Vector3d& offset_m);
+  void place_walls_at(const Eigen::Vector3d& offset_m);
+  Eigen::Vector3d wall_offset_m() const;
 
   int body_count() const;
   BodyState state(BodyId id) const;

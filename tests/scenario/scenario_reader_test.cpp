@@ -94,6 +94,13 @@ height = 480
 supersample = 2
 movie = false
 fps = 12
+
+[vibration]
+amplitude = 0.001
+frequency = 25
+direction = [0, 0, 2]
+start = 1.5
+stop = 9.0
 )";
 
 TEST(ReadScenario, FullScenarioReadsEveryKey) {
@@ -177,6 +184,11 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(s.output.checkpoint_every, 7);
   EXPECT_EQ(s.output.checkpoint_interval_s, 30.0);
   EXPECT_EQ(s.output.alignment_every, 2);
+  EXPECT_EQ(s.vibration.amplitude_m, 0.001);
+  EXPECT_EQ(s.vibration.frequency_hz, 25.0);
+  EXPECT_EQ(s.vibration.direction[2], 2.0);
+  EXPECT_EQ(s.vibration.start_s, 1.5);
+  EXPECT_EQ(s.vibration.stop_s, 9.0);
   EXPECT_EQ(s.render.interval_s, 0.5);
   EXPECT_EQ(s.render.view, "top");
   EXPECT_EQ(s.render.color_by, "height");

@@ -145,11 +145,11 @@ TEST(Overrides, UnknownKeyIsReportedAtTheOverride) {
 }
 
 TEST(Overrides, UnknownTableFromOverrideIsReportedAtTheOverride) {
-  const Diagnostics d = errors_with({"vibration.frequency=50"});
+  const Diagnostics d = errors_with({"shaker.frequency=50"});
   ASSERT_EQ(d.errors().size(), 1u);
-  EXPECT_EQ(d.errors()[0].key, "vibration");
+  EXPECT_EQ(d.errors()[0].key, "shaker");
   EXPECT_EQ(d.errors()[0].where.file, "--set");
-  EXPECT_EQ(d.errors()[0].where.text, "vibration.frequency=50");
+  EXPECT_EQ(d.errors()[0].where.text, "shaker.frequency=50");
 }
 
 TEST(Overrides, TypeErrorsNameTheOverride) {

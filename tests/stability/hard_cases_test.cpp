@@ -263,3 +263,46 @@ TEST(HardCases, RoundedAndSharpCubesInTheCorner) {
 
 }  // namespace
 }  // namespace packsim
+
+namespace packsim {
+namespace {
+
+struct EnergyLog : RunObserver {
+  double max_kinetic_j = 0;
+  bool finite = true;
+  void on_sample(const TimeseriesRow& r) override {
+    max_kinetic_j = std::max(max_kinetic_j, r.kinetic_energy_j);
+    finite = finite && std::isfinite(r.kinetic_energy_j) && std::isfinite(r.eg);
+  }
+};
+
+// The paper's vibration (30 Hz, A = 0.2 d, Gamma = A w^2 / g = 3.6) on 60 spheres fed into
+// the HSP, shaken for 30 s. Energy bound: a sphere gains at most m g H falling from the feed
+// height H, and a wall moving at up to A w can keep a sphere with restitution e bouncing at
+// up to A w (1 + e) / (1 - e) (the steady speed of a ball on a vibrating plate), 3 A w for
+// the default e = 0.5; the kinetic energy may never exceed N (m g H + m (3 A w)^2 / 2).
+TEST(HardCases, ThirtySecondsOfThePapersVibration) {
+  const std::string toml =
+      "seed = 3\n[container]\nkind = \"tetra1\"\nedge = 0.06\n[particles]\ncount = 60\ndiameter = 0.005\n"
+      "[feed]\ninterval = 0.1\n[vibration]\namplitude = 0.001\nfrequency = 30\nstop = 30.0\n";
+  const PreparedRun run = prepare_run(read_scenario_text(toml, "shaken.toml"));
+  EnergyLog log;
+  const RunResult r = run_simulation(run, log);
+  const double d = run.spec.particles.diameter_m, m = particle_mass_kg(run.spec.particles, run.spec.materials[0]);
+  const double aw = 0.001 * 2 * kPi * 30;
+  const double bound_j = 60 * (m * kG * run.spec.feed.height_m.value() + 0.5 * m * std::pow(3 * aw, 2));
+  const OverlapAudit a = audit_overlaps(r.final_snapshot, run.container, d);
+  std::printf("vibration: max kinetic energy %.3g J (bound %.3g J), ends %s at %.1f s, max overlap %.4f d\n",
+              log.max_kinetic_j, bound_j, to_string(r.status), r.simulated_s, a.max_overlap_d);
+  EXPECT_TRUE(log.finite);
+  EXPECT_EQ(r.particles, 60);
+  EXPECT_EQ(a.escaped, 0);
+  EXPECT_LT(log.max_kinetic_j, bound_j);
+  EXPECT_LT(a.max_overlap_d, 0.05);
+  EXPECT_LT(a.max_wall_overlap_d, 0.05);
+  EXPECT_EQ(r.status, RunStatus::Settled) << "comes to rest once the shaking stops";
+  EXPECT_GE(r.simulated_s, 30.0);
+}
+
+}  // namespace
+}  // namespace packsim

@@ -1,0 +1,71 @@
+// packsim run with [vibration]: the container shakes (the effect is named in the summary),
+// every body stays awake and no time is skipped while it does, the particles stay inside,
+// the positions are written in the container's frame; without the section nothing of it
+// exists; bad settings exit 2.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/test_support.h"
+
+namespace packsim::test {
+namespace {
+
+// 12 spheres into the HSP, shaken at the paper's 30 Hz and A = 0.2 d from 2 s to 5 s.
+const std::string kShaken =
+    "seed = 2\n"
+    "[container]\nkind = \"tetra1\"\nedge = 0.06\n"
+    "[particles]\ncount = 12\ndiameter = 0.005\n"
+    "[feed]\ninterval = 0.25\n"
+    "[vibration]\namplitude = 0.001\nfrequency = 30\nstart = 2.0\nstop = 5.0\n";
+
+nlohmann::json summary_of(const std::string& dir) { return nlohmann::json::parse(read_text(dir + "/summary.json")); }
+
+TEST(VibrationRun, ShakesKeepsEverythingAwakeAndStaysInside) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kShaken);
+  const CommandResult r = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("run"));
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const nlohmann::json s = summary_of(dir.file("run"));
+  const auto effects = s["effects"].get<std::vector<std::string>>();
+  EXPECT_NE(std::find(effects.begin(), effects.end(), "vibration"), effects.end());
+  EXPECT_EQ(s["skipped_seconds"].get<double>(), 0.0) << "bodies on a shaken floor never sleep";
+  EXPECT_GE(s["simulated_seconds"].get<double>(), 5.0) << "the run rests only after the shaking stops";
+  EXPECT_EQ(s["analysis"]["escaped"], 0);
+  EXPECT_LT(s["analysis"]["max_wall_overlap_d"].get<double>(), 0.05) << "positions are in the container's frame";
+  const std::string resolved = read_text(dir.file("run/scenario.resolved.toml"));
+  EXPECT_NE(resolved.find("sleeping = false"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("freeze = false"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("[vibration]"), std::string::npos) << resolved;
+}
+
+TEST(VibrationRun, AbsentSectionMeansStaticWalls) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kShaken.substr(0, kShaken.find("[vibration]")));
+  // A feed interval long enough for the bed to fall asleep between drops.
+  ASSERT_EQ(run_packsim("run " + dir.file("s.toml") + " --set feed.interval=1.0 --out " + dir.file("run")).exit_status, 0);
+  const nlohmann::json s = summary_of(dir.file("run"));
+  const auto effects = s["effects"].get<std::vector<std::string>>();
+  EXPECT_EQ(std::find(effects.begin(), effects.end(), "vibration"), effects.end());
+  EXPECT_GT(s["skipped_seconds"].get<double>(), 0.0) << "idle time is skipped again";
+  EXPECT_NE(read_text(dir.file("run/scenario.resolved.toml")).find("# amplitude not set: no vibration"), std::string::npos);
+}
+
+TEST(VibrationRun, BadSettingsExitTwoAndWriteNothing) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"vibration.frequency=0", "vibration.frequency"},
+      {"vibration.amplitude=-0.001", "vibration.amplitude"},
+      {"vibration.direction=[0,0,0]", "vibration.direction"},
+      {"vibration.stop=1.0", "vibration.stop"},  // before its start of 2 s
+  };
+  for (const auto& [set, key] : cases) {
+    TempDir dir;
+    write_text(dir.file("s.toml"), kShaken);
+    const CommandResult r = run_packsim("run " + dir.file("s.toml") + " --set '" + set + "' --out " + dir.file("run"));
+    EXPECT_EQ(r.exit_status, 2) << set << "\n" << r.output;
+    EXPECT_NE(r.output.find(key), std::string::npos) << r.output;
+    EXPECT_FALSE(file_exists(dir.file("run"))) << set;
+  }
+}
+
+}  // namespace
+}  // namespace packsim::test
