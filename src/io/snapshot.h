@@ -17,6 +17,7 @@ struct ParticleRecord {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body -> world
   double radius_m = 0.0;                    // spheres; 0 for cubes
   Eigen::Vector3d half_extents_m{0, 0, 0};  // cubes; 0 for spheres
+  double speed_m_per_s = 0;  // of the centre, when taken from a run (not in dumps)
 };
 
 struct Snapshot {

@@ -13,7 +13,7 @@ namespace packsim {
 namespace {
 
 constexpr const char* kFractionsHeader = "t_s,dice,aligned_5deg,aligned_10deg,on_node,vacancies,cubatic_p4,out_of_crystal\n";
-constexpr const char* kDiceHeader = "t_s,id,misorientation_deg,node_distance_edge,in_crystal\n";
+constexpr const char* kDiceHeader = "t_s,id,misorientation_deg,node_distance_edge,in_crystal,speed_m_per_s,at_rest\n";
 constexpr double kAlignedDeg = 10.0;     // the on_node criterion of analyze_cube_alignment
 constexpr double kOnNodeEdges = 0.1;
 
@@ -87,6 +87,8 @@ void AlignmentTracker::on_batch(const Snapshot& packing) {
     d.misorientation_deg = a.misorientation_deg.at(i);
     if (a.has_lattice) d.node_distance_edge = a.node_distance_d.at(i);
     d.in_crystal = d.misorientation_deg <= kAlignedDeg && (!a.has_lattice || d.node_distance_edge <= kOnNodeEdges);
+    d.speed_m_per_s = packing.particles[i].speed_m_per_s;
+    d.at_rest = d.speed_m_per_s < spec_.stop.rest_speed_m_per_s.value();
   }
   int out = 0;
   for (const DieSample& d : dice) out += d.in_crystal ? 0 : 1;
@@ -98,8 +100,8 @@ void AlignmentTracker::on_batch(const Snapshot& packing) {
   std::ostringstream rows;
   for (const DieSample& d : dice) {
     char line[160];
-    std::snprintf(line, sizeof line, ",%d,%.6g,%.6g,%d\n", d.id, d.misorientation_deg, d.node_distance_edge,
-                  d.in_crystal ? 1 : 0);
+    std::snprintf(line, sizeof line, ",%d,%.6g,%.6g,%d,%.6g,%d\n", d.id, d.misorientation_deg, d.node_distance_edge,
+                  d.in_crystal ? 1 : 0, d.speed_m_per_s, d.at_rest ? 1 : 0);
     rows << time_text(packing.time_s) << line;
   }
   dice_ << rows.str() << std::flush;  // one write per sample: a kill leaves at most one cut row
@@ -112,6 +114,7 @@ void AlignmentTracker::sample(double t_s, const std::vector<DieSample>& dice) {
     now[d.id] = d;
     const auto before = last_.find(d.id);
     if (before == last_.end() || before->second.in_crystal == d.in_crystal) continue;
+    if (!before->second.at_rest) continue;  // still moving: it landed late, nothing healed
     events_.push_back({d.id, d.in_crystal, last_t_s_, t_s, before->second, d});
   }
   last_ = std::move(now);
@@ -142,9 +145,11 @@ void AlignmentTracker::on_resume(int /*render_frames*/, double t_s) {
     group_t = row_t;
     DieSample d;
     char comma = 0;
-    int flag = 0;
-    in >> d.id >> comma >> d.misorientation_deg >> comma >> d.node_distance_edge >> comma >> flag;
+    int flag = 0, rest = 0;
+    in >> d.id >> comma >> d.misorientation_deg >> comma >> d.node_distance_edge >> comma >> flag >> comma >>
+        d.speed_m_per_s >> comma >> rest;
     d.in_crystal = flag != 0;
+    d.at_rest = rest != 0;
     group.push_back(d);
   }
   if (!group.empty()) sample(group_t, group);

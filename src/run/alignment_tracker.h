@@ -9,10 +9,12 @@
 // A die is "in the crystal" when it is within 10 deg of the lattice frame and, where the
 // container defines a lattice (the corner), within 0.1 edge of a node: the on_node criterion
 // of the final analysis. A die is first looked at one sample after it was fed, i.e. a feed
-// interval after its release, when it has landed. An event is a change between samples:
-//   healed       out of the crystal at one sample, in it at the next (the paper: a defect in
+// interval after its release. An event is a change between two samples of a die that was at
+// rest (speed below stop.rest_speed) at the first of them:
+//   healed       out of the crystal at rest, in it at the next sample (the paper: a defect in
 //                the outer layer healed by the next dice landing);
-//   knocked_out  in the crystal at one sample, out of it at the next.
+//   knocked_out  in the crystal at rest, out of it at the next sample.
+// A die still tumbling at a sample (a hard throw) and aligned later is no event: it landed late.
 #pragma once
 
 #include <fstream>
@@ -33,6 +35,8 @@ struct DieSample {
   double misorientation_deg = 0;
   double node_distance_edge = -1;  // -1 when the container defines no lattice
   bool in_crystal = false;
+  double speed_m_per_s = 0;
+  bool at_rest = false;  // speed below stop.rest_speed (kept as a flag: a resume replays it exactly)
 };
 
 struct AlignmentEvent {

@@ -62,6 +62,7 @@ Snapshot take_snapshot(const World& world, const Container& container, std::int6
     p.type = spec.type;
     p.position_m = state.position_m;
     p.orientation = state.orientation;
+    p.speed_m_per_s = state.velocity_m_per_s.norm();
     if (spec.shape == BodyShape::Sphere) {
       p.radius_m = spec.radius_m;
     } else {

@@ -85,6 +85,23 @@ TEST_F(AlignmentTrackerTest, ATurnedDieIsKnockedOutAndHealedWhenTurnedBack) {
   EXPECT_NE(healing.find(std::to_string(die.id) + ",healed,3,4,"), std::string::npos) << healing;
 }
 
+TEST_F(AlignmentTrackerTest, ADieStillTumblingThatAlignsLaterLandedLateAndHealedNothing) {
+  test::TempDir dir;
+  AlignmentTracker tracker(dir.path(), run_->spec, run_->container, /*resuming=*/false);
+  Snapshot tumbling = *settled_;
+  ParticleRecord& die = tumbling.particles.back();
+  die.orientation = die.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY()));
+  die.speed_m_per_s = 2 * run_->spec.stop.rest_speed_m_per_s.value();
+  tracker.on_batch(at(1.0, tumbling));
+  tracker.on_batch(at(2.0, *settled_));
+  EXPECT_TRUE(tracker.events().empty());
+  die.speed_m_per_s = 0;  // the same, at rest: a defect, and its turn back heals it
+  tracker.on_batch(at(3.0, tumbling));
+  tracker.on_batch(at(4.0, *settled_));
+  ASSERT_EQ(tracker.events().size(), 2u);
+  EXPECT_TRUE(tracker.events()[1].healed);
+}
+
 TEST_F(AlignmentTrackerTest, ResumeCutsTheFilesBackAndReplaysTheEvents) {
   test::TempDir dir;
   Snapshot turned = *settled_;
