@@ -1,6 +1,7 @@
 // packsim command line: arguments -> library calls, nothing else.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -9,12 +10,14 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "render/commands.h"
 #include "run/run_command.h"
+#include "run/sweep_command.h"
 #include "scenario/scenario_reader.h"
 #include "sim/world.h"
 
@@ -98,6 +101,22 @@ int main(int argc, char** argv) {
   analyze->add_option("--json", analyze_options.json_out, "Also write the analysis object to this file");
   analyze->add_option("--dump", analyze_options.dump_out, "Write the frame with per-particle labels for OVITO");
   analyze->add_flag("--force", analyze_options.force, "Replace existing --json / --dump files");
+  packsim::SweepOptions sweep_options;
+  sweep_options.jobs = std::max(1, int(std::thread::hardware_concurrency()));
+  std::string sweep_input;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run a grid of runs (a campaign file, or a scenario with --vary and --seeds) in parallel and "
+               "write one table; finished points are not run again.");
+  sweep->add_option("campaign", sweep_input, "Campaign file (TOML: scenario, seeds, [vary], [set]) or, with --vary, a scenario")
+      ->required();
+  sweep->add_option("--vary", sweep_options.vary, "KEY=v1,v2,... : values of one scenario key (repeatable; with a scenario)");
+  sweep->add_option("--seeds", sweep_options.seeds, "Seeds 1..K for every point (with a scenario)");
+  sweep->add_option("--out,-o", sweep_options.out, "Campaign folder (default runs/<campaign name>)");
+  sweep->add_option("--jobs,-j", sweep_options.jobs, "Runs at a time (default: the number of cores)");
+  sweep->add_option("--point", sweep_options.point, "Run only point I (a cluster array task); writes no table");
+  sweep->add_flag("--collect", sweep_options.collect, "Only write table.csv from the points that finished");
+  sweep->add_option("--emit-slurm", sweep_options.emit_slurm, "Write a Slurm job-array script (task i runs --point i)");
+  sweep->add_flag("--force", sweep_options.force, "Replace an existing --emit-slurm file");
   const auto render_commands = packsim::render::add_commands(app);  // render, figures, landscape, report
 
   try {
@@ -116,6 +135,13 @@ int main(int argc, char** argv) {
       install_signal_handlers();
       run_options.extension = packsim::render::make_frame_recorder;  // [render] frames, no OpenGL without
       return packsim::run_command(run_options, std::move(spec), g_interrupted);
+    }
+    if (sweep->parsed()) {
+      // A scenario is varied from the command line; anything else is a campaign file.
+      (sweep_options.vary.empty() && sweep_options.seeds == 0 ? sweep_options.campaign_path : sweep_options.scenario_path) =
+          sweep_input;
+      install_signal_handlers();
+      return packsim::sweep_command(sweep_options, g_interrupted);
     }
     if (analyze->parsed()) {
       return packsim::analyze_command(analyze_options,
