@@ -111,6 +111,7 @@ int main(int argc, char** argv) {
       ->required();
   sweep->add_option("--vary", sweep_options.vary, "KEY=v1,v2,... : values of one scenario key (repeatable; with a scenario)");
   sweep->add_option("--seeds", sweep_options.seeds, "Seeds 1..K for every point (with a scenario)");
+  sweep->add_option("--set", sweep_options.sets, "Override a scenario key for every point: --set particles.count=500");
   sweep->add_option("--out,-o", sweep_options.out, "Campaign folder (default runs/<campaign name>)");
   sweep->add_option("--jobs,-j", sweep_options.jobs, "Runs at a time (default: the number of cores)");
   sweep->add_option("--point", sweep_options.point, "Run only point I (a cluster array task); writes no table");

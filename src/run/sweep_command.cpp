@@ -55,7 +55,12 @@ PointState state_of(const CampaignPoint& p) {
   return PointState::Started;
 }
 
-std::string self_program() { return fs::read_symlink("/proc/self/exe").string(); }
+// Resolved once: a rebuild while a sweep runs replaces the file, and /proc/self/exe then
+// names "... (deleted)"; the path itself still holds a packsim to start.
+const std::string& self_program() {
+  static const std::string path = fs::read_symlink("/proc/self/exe").string();
+  return path;
+}
 
 std::vector<std::string> run_arguments(const Campaign& c, const CampaignPoint& p, PointState state) {
   if (state == PointState::Resumable) return {self_program(), "run", "--resume", p.dir};
@@ -83,6 +88,7 @@ pid_t launch(const std::vector<std::string>& args, const std::string& log_path) 
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     execv(argv[0], argv.data());
+    std::fprintf(stderr, "packsim sweep: cannot start %s: %s\n", argv[0], std::strerror(errno));
     _exit(127);
   }
   return pid;
@@ -158,6 +164,7 @@ std::string slurm_script(const SweepOptions& o, const Campaign& c) {
     for (const std::string& v : o.vary) args += " --vary " + quote(v);
     if (o.seeds > 0) args += " --seeds " + std::to_string(o.seeds);
   }
+  for (const std::string& s : o.sets) args += " --set " + quote(s);
   args += " --out " + quote(fs::absolute(c.out_dir).string());
   std::ostringstream s;
   s << "#!/bin/bash\n"
@@ -190,6 +197,7 @@ Campaign campaign_of(const SweepOptions& o) {
   } else {
     bad("sweep", "", "expected a campaign file, or a scenario with --vary KEY=v1,v2 and --seeds K");
   }
+  for (const std::string& s : o.sets) c.fixed.push_back(parse_override(s));
   return c;
 }
 
@@ -223,6 +231,7 @@ std::string sweep_table_csv(const Campaign& c) {
 }
 
 int sweep_command(const SweepOptions& o, const std::atomic<bool>& interrupt) {
+  self_program();
   const Campaign c = campaign_of(o);
   if (c.points.empty()) bad("sweep", "", "the campaign has no points");
   if (o.point && (*o.point < 0 || *o.point >= int(c.points.size()))) {

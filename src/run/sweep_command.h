@@ -22,6 +22,7 @@ struct SweepOptions {
   std::optional<std::string> campaign_path;  // a campaign file, or:
   std::optional<std::string> scenario_path;  // a scenario with --vary and --seeds
   std::vector<std::string> vary;
+  std::vector<std::string> sets;  // KEY=VALUE for every point (after the campaign's [set])
   int seeds = 0;
   std::optional<std::string> out;
   int jobs = 1;
