@@ -97,12 +97,15 @@ TEST(Sweep, TheSlurmArrayTasksRunLocallyAndCollectIntoTheSameTable) {
 
 TEST(Sweep, AScenarioWithVaryAndSeeds) {
   TempDir dir;
-  const CommandResult r = run_packsim("sweep " + kScenario + " --vary particles.count=4,6 --seeds 1 --out " + dir.file("v"));
+  const CommandResult r = run_packsim("sweep " + kScenario + " --vary particles.count=4,6 --seeds 1 --set feed.batch=2 --out " +
+                                      dir.file("v"));
   ASSERT_EQ(r.exit_status, 0) << r.output;
   const auto rows = rows_of(read_text(dir.file("v/table.csv")));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1][5], "4");
   EXPECT_EQ(rows[2][5], "6");
+  const std::string resolved = read_text(dir.file("v/points/0001/scenario.resolved.toml"));
+  EXPECT_NE(resolved.find("batch = 2"), std::string::npos) << "--set reaches every point";
 }
 
 TEST(Sweep, BadCampaignsExitTwoBeforeAnythingRuns) {
