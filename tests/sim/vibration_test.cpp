@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -70,7 +71,8 @@ TEST(Vibration, AboveOneGItTakesOffAtTheClosedFormPhaseAndHeight) {
     const double v0 = kA * w * std::cos(phi0);
     const double expected = kA * std::sin(phi0) + v0 * v0 / (2 * kG);
     const Flight f = shake(gamma, 1);
-    EXPECT_NEAR(f.max_bottom_m, expected, 0.03 * expected) << "Gamma " << gamma;
+    std::printf("Gamma %.1f: bottom rises to %.4f mm, closed form %.4f mm\n", gamma, 1e3 * f.max_bottom_m, 1e3 * expected);
+    EXPECT_NEAR(f.max_bottom_m, expected, 0.005 * expected) << "Gamma " << gamma;  // measured: 0.01 %
     EXPECT_GT(f.max_gap_m, 0.1 * kD) << "Gamma " << gamma;
   }
 }
