@@ -31,9 +31,9 @@ void resolve_defaults(ScenarioSpec& s, const Container& c) {
   s.stop.rest_speed_m_per_s = rest_speed_m_per_s(s);
   s.solver.freeze_distance_m = freeze_distance_m(s);
   s.solver.thaw_distance_m = thaw_distance_m(s);
-  // Bullet does not wake a body resting on a moving kinematic wall, and a frozen body cannot
-  // ride one: a vibrated scene keeps every body awake.
-  if (s.vibration.amplitude_m) s.solver.sleeping = s.solver.freeze = false;
+  // A frozen body cannot ride a moving wall: a vibrated scene does not freeze. (Its bodies
+  // sleep only once the shaking is over: run/run_driver.cpp.)
+  if (s.vibration.amplitude_m) s.solver.freeze = false;
   if (!s.stop.time_s) {
     const int batches = (s.particles.count + s.feed.batch - 1) / s.feed.batch;
     s.stop.time_s = (batches - 1) * s.feed.interval_s + 30.0;

@@ -41,6 +41,9 @@ WorldSettings world_settings(const ScenarioSpec& spec) {
   w.sleep_time_s = spec.solver.sleep_time_s;
   w.ccd = spec.solver.ccd;
   w.moving_walls = spec.vibration.amplitude_m.has_value();
+  // Bullet does not wake a body resting on a moving wall: while the walls shake, none sleeps
+  // (the loop lets them once the shaking is over).
+  if (w.moving_walls) w.sleeping = false;
   return w;
 }
 
@@ -119,12 +122,14 @@ struct LoopState {
   int checkpoint_batches = -1;  // batches fed at the last checkpoint pass
   bool feeding = true;
   bool container_full = false;
+  bool shaking_over = false;  // a vibrated scene's walls have stopped: its bodies may sleep again
 
   std::string save() const {
     ExactWriter out;
     out.word("loop").real(t_s).real(skipped_s).real(rest_elapsed_s).real(next_feed_s).real(next_sample_s);
     out.real(next_frame_s).real(next_render_s).integer(steps).integer(std::int64_t(loop_count)).integer(batches);
-    out.integer(render_frames).integer(checkpoint_batches).integer(feeding).integer(container_full).newline();
+    out.integer(render_frames).integer(checkpoint_batches).integer(feeding).integer(container_full);
+    out.integer(shaking_over).newline();
     return out.str();
   }
   void load(const std::string& text) {
@@ -144,6 +149,7 @@ struct LoopState {
     checkpoint_batches = int(in.integer());
     feeding = in.integer() != 0;
     container_full = in.integer() != 0;
+    shaking_over = in.integer() != 0;
   }
 };
 
@@ -259,7 +265,13 @@ class Loop {
           continue;
         }
       }
-      if (wall_motion_.present()) world_.move_walls_to(wall_motion_.offset_m(s_.t_s + dt_));
+      if (wall_motion_.present()) {
+        if (!s_.shaking_over && spec_.solver.sleeping && s_.t_s >= wall_motion_.end_s() - half_step) {
+          s_.shaking_over = true;
+          world_.start_sleeping();
+        }
+        world_.move_walls_to(wall_motion_.offset_m(s_.t_s + dt_));
+      }
       world_.step();
       ++s_.steps;
       s_.t_s += dt_;
@@ -309,6 +321,7 @@ class Loop {
     world_.restore_state(sections.at("world"));
     freezer_.restore_state(sections.at("freezer"), world_);
     if (wall_motion_.present()) world_.place_walls_at(wall_motion_.offset_m(s_.t_s));
+    if (s_.shaking_over) world_.allow_sleeping();  // the bodies carry their own restored states
   }
 
   // Dice over time: the bed every output.alignment_every batches (after the first).

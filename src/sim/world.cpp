@@ -333,6 +333,17 @@ void World::place_walls_at(const Eigen::Vector3d& offset_m) {
   }
 }
 
+void World::allow_sleeping() { impl_->settings.sleeping = true; }
+
+void World::start_sleeping() {
+  allow_sleeping();
+  for (BodyId id : impl_->dynamic) {
+    btRigidBody* b = impl_->bodies[size_t(id)];
+    b->forceActivationState(ACTIVE_TAG);
+    b->setDeactivationTime(0);
+  }
+}
+
 Eigen::Vector3d World::wall_offset_m() const {
   const btVector3& o = impl_->wall_offset;
   return Eigen::Vector3d(o.x(), o.y(), o.z()) * impl_->L;

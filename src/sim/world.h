@@ -107,6 +107,11 @@ class World {
   void move_walls_to(const Eigen::Vector3d& offset_m);
   void place_walls_at(const Eigen::Vector3d& offset_m);
   Eigen::Vector3d wall_offset_m() const;
+  // Built with sleeping off (WorldSettings::sleeping), a world may turn it on: allow_sleeping
+  // lets bodies added from now on sleep; start_sleeping also lets every body not frozen
+  // sleep, counting its time at rest from now.
+  void allow_sleeping();
+  void start_sleeping();
 
   int body_count() const;
   BodyState state(BodyId id) const;

@@ -2,6 +2,10 @@
 // every body stays awake and no time is skipped while it does, the particles stay inside,
 // the positions are written in the container's frame; without the section nothing of it
 // exists; bad settings exit 2.
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -28,12 +32,26 @@ TEST(VibrationRun, ShakesKeepsEverythingAwakeAndStaysInside) {
   const nlohmann::json s = summary_of(dir.file("run"));
   const auto effects = s["effects"].get<std::vector<std::string>>();
   EXPECT_NE(std::find(effects.begin(), effects.end(), "vibration"), effects.end());
-  EXPECT_EQ(s["skipped_seconds"].get<double>(), 0.0) << "bodies on a shaken floor never sleep";
+  EXPECT_EQ(s["status"], "settled") << "bodies sleep again once the shaking is over";
   EXPECT_GE(s["simulated_seconds"].get<double>(), 5.0) << "the run rests only after the shaking stops";
+  // While the walls shake every body is awake (Bullet would not wake one resting on them).
+  std::istringstream ts(read_text(dir.file("run/timeseries.csv")));
+  std::string line;
+  std::getline(ts, line);  // header: t_s,particles,kinetic_energy_j,max_speed_m_per_s,eg,awake,steps
+  int shaking_rows = 0;
+  while (std::getline(ts, line)) {
+    std::vector<std::string> f;
+    std::istringstream l(line);
+    for (std::string x; std::getline(l, x, ',');) f.push_back(x);
+    if (std::stod(f[0]) >= 2.0 && std::stod(f[0]) < 5.0) {
+      ++shaking_rows;
+      EXPECT_EQ(f[5], f[1]) << "asleep on a shaken floor at t = " << f[0];
+    }
+  }
+  EXPECT_GT(shaking_rows, 50);
   EXPECT_EQ(s["analysis"]["escaped"], 0);
   EXPECT_LT(s["analysis"]["max_wall_overlap_d"].get<double>(), 0.05) << "positions are in the container's frame";
   const std::string resolved = read_text(dir.file("run/scenario.resolved.toml"));
-  EXPECT_NE(resolved.find("sleeping = false"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("freeze = false"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("[vibration]"), std::string::npos) << resolved;
 }
