@@ -12,3 +12,10 @@ target_link_libraries(bench_scale PRIVATE packsim_core packsim_sim_float CLI11::
 # on a resting block of spheres (bench/bullet-threads.md); plain Bullet, no packsim code.
 add_executable(bench_bullet_threads bullet_threads.cpp)
 target_link_libraries(bench_bullet_threads PRIVATE PkgConfig::BULLET CLI11::CLI11)
+
+# Errors on reference problems against their cost, per solver setting, in both Bullet
+# precisions (docs/accuracy.md, bench/accuracy).
+add_executable(bench_accuracy accuracy_bench.cpp)
+target_link_libraries(bench_accuracy PRIVATE packsim_core packsim_sim_float CLI11::CLI11)
+add_executable(bench_accuracy_double accuracy_bench.cpp)
+target_link_libraries(bench_accuracy_double PRIVATE packsim_core packsim_sim_double CLI11::CLI11)

@@ -265,12 +265,14 @@ class Loop {
           continue;
         }
       }
-      if (wall_motion_.present()) {
-        if (!s_.shaking_over && spec_.solver.sleeping && s_.t_s >= wall_motion_.end_s() - half_step) {
+      if (wall_motion_.present() && !s_.shaking_over) {
+        if (s_.t_s >= wall_motion_.end_s() - half_step) {
           s_.shaking_over = true;
-          world_.start_sleeping();
+          end_shaking();
+          if (spec_.solver.sleeping) world_.start_sleeping();
+        } else {
+          world_.move_walls_to(wall_motion_.offset_m(s_.t_s + dt_));
         }
-        world_.move_walls_to(wall_motion_.offset_m(s_.t_s + dt_));
       }
       world_.step();
       ++s_.steps;
@@ -321,7 +323,17 @@ class Loop {
     world_.restore_state(sections.at("world"));
     freezer_.restore_state(sections.at("freezer"), world_);
     if (wall_motion_.present()) world_.place_walls_at(wall_motion_.offset_m(s_.t_s));
-    if (s_.shaking_over) world_.allow_sleeping();  // the bodies carry their own restored states
+    if (s_.shaking_over) {
+      end_shaking();
+      if (spec_.solver.sleeping) world_.allow_sleeping();  // the bodies carry their own restored states
+    }
+  }
+
+  // The walls come to rest where they started (the shaking ends at a whole period) and are
+  // static again: Bullet keeps every body touching an active kinematic wall awake.
+  void end_shaking() {
+    world_.place_walls_at(Eigen::Vector3d::Zero());
+    world_.make_walls_static();
   }
 
   // Dice over time: the bed every output.alignment_every batches (after the first).

@@ -51,6 +51,7 @@ struct World::Impl {
   std::deque<std::unique_ptr<btCollisionShape>> shapes;
   std::deque<std::unique_ptr<btRigidBody>> walls;
   btVector3 wall_offset{0, 0, 0}, wall_target{0, 0, 0};  // internal units
+  bool walls_kinematic = false;  // moving_walls until make_walls_static
   std::deque<std::unique_ptr<btTriangleMesh>> triangle_meshes;
   std::deque<ContactData> contact_data;
   std::vector<btRigidBody*> bodies;  // dynamic bodies, index = BodyId
@@ -180,6 +181,7 @@ struct World::Impl {
     btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape);
     auto body = std::make_unique<btRigidBody>(info);
     if (settings.moving_walls) {
+      walls_kinematic = true;
       body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
       body->setActivationState(DISABLE_DEACTIVATION);
     }
@@ -289,7 +291,7 @@ void World::step() {
   const btVector3 from = w.wall_offset;
   for (int i = 0; i < n; ++i) {
     const btVector3 next = i + 1 == n ? w.wall_target : from + (w.wall_target - from) * btScalar(double(i + 1) / n);
-    if (w.settings.moving_walls) {
+    if (w.walls_kinematic) {
       // Contacts are found with the walls where they are now, and the walls move with the
       // velocity that takes them to `next` in this substep: Bullet gives a kinematic body
       // the velocity (transform - previous transform) / h, so the previous one is put a
@@ -305,7 +307,7 @@ void World::step() {
     // maxSubSteps = 0: exactly one internal step of h per call, no interpolation, no
     // accumulator round-off that could occasionally add or drop a substep.
     w.world->stepSimulation(btScalar(h), 0);
-    if (w.settings.moving_walls) {
+    if (w.walls_kinematic) {
       w.wall_offset = next;
       for (auto& wall : w.walls) {
         wall->getWorldTransform().setOrigin(next);
@@ -317,7 +319,7 @@ void World::step() {
 }
 
 void World::move_walls_to(const Eigen::Vector3d& offset_m) {
-  if (!impl_->settings.moving_walls) throw std::logic_error("World::move_walls_to without WorldSettings::moving_walls");
+  if (!impl_->walls_kinematic) throw std::logic_error("World::move_walls_to without moving walls");
   impl_->wall_target = to_bt(offset_m, impl_->L);
 }
 
@@ -331,6 +333,17 @@ void World::place_walls_at(const Eigen::Vector3d& offset_m) {
     wall->setLinearVelocity(btVector3(0, 0, 0));
     wall->setInterpolationLinearVelocity(btVector3(0, 0, 0));
   }
+}
+
+void World::make_walls_static() {
+  Impl& w = *impl_;
+  for (auto& wall : w.walls) {
+    wall->setCollisionFlags(wall->getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
+    wall->setLinearVelocity(btVector3(0, 0, 0));
+    wall->setInterpolationLinearVelocity(btVector3(0, 0, 0));
+    wall->forceActivationState(ACTIVE_TAG);
+  }
+  w.walls_kinematic = false;
 }
 
 void World::allow_sleeping() { impl_->settings.sleeping = true; }

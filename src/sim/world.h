@@ -107,6 +107,9 @@ class World {
   void move_walls_to(const Eigen::Vector3d& offset_m);
   void place_walls_at(const Eigen::Vector3d& offset_m);
   Eigen::Vector3d wall_offset_m() const;
+  // The walls stop for good: static again (an active kinematic wall keeps every body it
+  // touches awake). They stay where they are; move_walls_to is no longer allowed.
+  void make_walls_static();
   // Built with sleeping off (WorldSettings::sleeping), a world may turn it on: allow_sleeping
   // lets bodies added from now on sleep; start_sleeping also lets every body not frozen
   // sleep, counting its time at rest from now.

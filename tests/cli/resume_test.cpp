@@ -98,23 +98,28 @@ TEST(Resume, KilledDiceRunEndsWithTheSameAlignmentHistory) {
 }
 
 TEST(Resume, KilledShakenRunEndsExactlyAsTheUninterruptedOne) {
-  // The walls of a vibrated container are placed where the clock says on resume.
-  TempDir dir;
-  write_text(dir.file("s.toml"), "seed = 5\n"
-                                 "[container]\nkind = \"tetra1\"\nedge = 0.06\n"
-                                 "[particles]\ncount = 40\ndiameter = 0.005\n"
-                                 "[feed]\ninterval = 0.1\n"
-                                 "[output]\ncheckpoint_every = 5\ncheckpoint_interval = 0\n"
-                                 "[vibration]\namplitude = 0.001\nfrequency = 30\nstop = 5.0\n");
-  const CommandResult whole = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("whole"));
-  ASSERT_EQ(whole.exit_status, 0) << whole.output;
-  const std::string killed = dir.file("killed");
-  kill_after_first_checkpoint(dir.file("s.toml"), killed);
-  if (HasFatalFailure()) return;
-  const CommandResult resumed = run_packsim("run --resume " + killed);
-  ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
-  for (const char* file : {"packing.dump", "timeseries.csv"}) {
-    EXPECT_EQ(read_text(killed + "/" + file), read_text(dir.file("whole/") + file)) << file << " differs";
+  // The walls of a vibrated container are placed where the clock says on resume, both while
+  // they still shake (stop 5 s) and after they stopped and the bodies may sleep (stop 0.2 s,
+  // before the first checkpoint at 0.5 s).
+  for (const char* stop : {"5.0", "0.2"}) {
+    TempDir dir;
+    write_text(dir.file("s.toml"), std::string("seed = 5\n"
+                                               "[container]\nkind = \"tetra1\"\nedge = 0.06\n"
+                                               "[particles]\ncount = 40\ndiameter = 0.005\n"
+                                               "[feed]\ninterval = 0.1\n"
+                                               "[output]\ncheckpoint_every = 5\ncheckpoint_interval = 0\n"
+                                               "[vibration]\namplitude = 0.001\nfrequency = 30\nstop = ") +
+                                       stop + "\n");
+    const CommandResult whole = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("whole"));
+    ASSERT_EQ(whole.exit_status, 0) << whole.output;
+    const std::string killed = dir.file("killed");
+    kill_after_first_checkpoint(dir.file("s.toml"), killed);
+    if (HasFatalFailure()) return;
+    const CommandResult resumed = run_packsim("run --resume " + killed);
+    ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
+    for (const char* file : {"packing.dump", "timeseries.csv"}) {
+      EXPECT_EQ(read_text(killed + "/" + file), read_text(dir.file("whole/") + file)) << file << " differs, stop " << stop;
+    }
   }
 }
 
