@@ -79,7 +79,10 @@ AlignmentTracker::AlignmentTracker(std::string dir, const ScenarioSpec& spec, co
 }
 
 void AlignmentTracker::on_batch(const Snapshot& packing) {
-  const PackingAnalysis a = analyze_packing(packing, spec_, container_);
+  record(packing, analyze_packing(packing, spec_, container_));
+}
+
+void AlignmentTracker::record(const Snapshot& packing, const PackingAnalysis& a) {
   std::vector<DieSample> dice(packing.particles.size());
   for (size_t i = 0; i < dice.size(); ++i) {
     DieSample& d = dice[i];
@@ -155,8 +158,8 @@ void AlignmentTracker::on_resume(int /*render_frames*/, double t_s) {
   if (!group.empty()) sample(group_t, group);
 }
 
-void AlignmentTracker::finish(const Snapshot& final_packing) {
-  if (final_packing.time_s > last_t_s_ || samples_ == 0) on_batch(final_packing);
+void AlignmentTracker::finish(const Snapshot& final_packing, const PackingAnalysis& final_analysis) {
+  if (final_packing.time_s > last_t_s_ || samples_ == 0) record(final_packing, final_analysis);
   fractions_.close();
   dice_.close();
   std::string text = "id,event,t_before_s,t_after_s,misorientation_before_deg,misorientation_after_deg,"

@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/packing_analysis.h"
 #include "geometry/container.h"
 #include "run/run_driver.h"
 #include "scenario/scenario_spec.h"
@@ -54,12 +55,14 @@ class AlignmentTracker : public RunObserver {
   void on_batch(const Snapshot& packing) override;
   // Cuts both files back to the samples taken before `t_s` and rebuilds the state from them.
   void on_resume(int render_frames, double t_s) override;
-  // Takes the last sample (the final packing) and writes healing.csv.
-  void finish(const Snapshot& final_packing);
+  // Takes the last sample (the final packing, with the run's analysis of it) and writes
+  // healing.csv.
+  void finish(const Snapshot& final_packing, const PackingAnalysis& final_analysis);
   nlohmann::json summary_json() const;
   const std::vector<AlignmentEvent>& events() const { return events_; }
 
  private:
+  void record(const Snapshot& packing, const PackingAnalysis& analysis);
   void sample(double t_s, const std::vector<DieSample>& dice);
 
   std::string dir_;

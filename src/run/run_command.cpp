@@ -187,7 +187,7 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   info.exit_status = result.status == RunStatus::Interrupted ? kExitInterrupted : kExitOk;
   const PackingAnalysis analysis = analyze_packing(result.final_snapshot, run.spec, run.container);
   if (alignment) {
-    alignment->finish(result.final_snapshot);
+    alignment->finish(result.final_snapshot, analysis);
     info.extra_sections["alignment_over_time"] = alignment->summary_json();
   }
   writer.finish(result, info, analysis);

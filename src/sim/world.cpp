@@ -290,8 +290,9 @@ void World::step() {
   const double h = w.settings.timestep_s / n;
   const btVector3 from = w.wall_offset;
   for (int i = 0; i < n; ++i) {
-    const btVector3 next = i + 1 == n ? w.wall_target : from + (w.wall_target - from) * btScalar(double(i + 1) / n);
+    btVector3 next;
     if (w.walls_kinematic) {
+      next = i + 1 == n ? w.wall_target : from + (w.wall_target - from) * btScalar(double(i + 1) / n);
       // Contacts are found with the walls where they are now, and the walls move with the
       // velocity that takes them to `next` in this substep: Bullet gives a kinematic body
       // the velocity (transform - previous transform) / h, so the previous one is put a
@@ -315,7 +316,7 @@ void World::step() {
       }
     }
   }
-  impl_->counters.dynamic_body_steps += std::uint64_t(impl_->settings.substeps) * impl_->dynamic.size();
+  w.counters.dynamic_body_steps += std::uint64_t(n) * w.dynamic.size();
 }
 
 void World::move_walls_to(const Eigen::Vector3d& offset_m) {

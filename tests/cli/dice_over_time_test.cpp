@@ -1,7 +1,6 @@
 // packsim run of dice logs their alignment over time: one alignment.csv row per batch plus
 // the final packing, whose numbers are those of the final analysis; sphere runs and
 // output.alignment_every = 0 write none of it.
-#include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,20 +10,6 @@
 
 namespace packsim::test {
 namespace {
-
-std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> fields;
-    std::istringstream l(line);
-    std::string f;
-    while (std::getline(l, f, ',')) fields.push_back(f);
-    rows.push_back(fields);
-  }
-  return rows;
-}
 
 const std::string kScenario = std::string(PACKSIM_SOURCE_DIR) + "/scenarios/corner-dice.toml";
 

@@ -49,23 +49,29 @@ void kill_after_first_checkpoint(const std::string& scenario, const std::string&
   ASSERT_FALSE(file_exists(killed + "/summary.json"));
 }
 
-TEST(Resume, KilledRunEndsExactlyAsTheUninterruptedOne) {
-  TempDir dir;
-  write_text(dir.file("s.toml"), kCheckpointed);
+// Runs `scenario` whole into DIR/whole, and again into DIR/killed killed after its first
+// checkpoint and resumed; the `files` of the two must be byte-identical.
+void expect_resumed_run_as_whole(const TempDir& dir, const std::string& scenario, const std::vector<std::string>& files) {
+  write_text(dir.file("s.toml"), scenario);
   const CommandResult whole = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("whole"));
   ASSERT_EQ(whole.exit_status, 0) << whole.output;
   EXPECT_FALSE(file_exists(dir.file("whole/checkpoint.txt"))) << "a finished run keeps no checkpoint";
-
   const std::string killed = dir.file("killed");
   kill_after_first_checkpoint(dir.file("s.toml"), killed);
-  if (HasFatalFailure()) return;
-
+  if (::testing::Test::HasFatalFailure()) return;
   const CommandResult resumed = run_packsim("run --resume " + killed);
   ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("resuming"), std::string::npos);
-  for (const char* file : {"packing.dump", "timeseries.csv", "trajectory.dump", "scenario.resolved.toml"}) {
+  for (const std::string& file : files) {
     EXPECT_EQ(read_text(killed + "/" + file), read_text(dir.file("whole/") + file)) << file << " differs";
   }
+}
+
+TEST(Resume, KilledRunEndsExactlyAsTheUninterruptedOne) {
+  TempDir dir;
+  expect_resumed_run_as_whole(dir, kCheckpointed, {"packing.dump", "timeseries.csv", "trajectory.dump", "scenario.resolved.toml"});
+  if (HasFatalFailure()) return;
+  const std::string killed = dir.file("killed");
   const nlohmann::json a = read_json(dir.file("whole/summary.json")), b = read_json(killed + "/summary.json");
   EXPECT_EQ(a["analysis"], b["analysis"]);
   EXPECT_EQ(a["steps"], b["steps"]);
@@ -77,22 +83,16 @@ TEST(Resume, KilledDiceRunEndsWithTheSameAlignmentHistory) {
   // Dice log their alignment every batch (alignment.csv, dice_alignment.csv, healing.csv):
   // the resume cuts those back to the checkpoint as well and replays their events.
   TempDir dir;
-  write_text(dir.file("s.toml"), "seed = 3\n"
-                                 "[container]\nkind = \"corner\"\nedge = 0.15\n"
-                                 "[particles]\nshape = \"cube\"\ncount = 16\nedge = 0.016\nrounding = 0.0016\n"
-                                 "[feed]\ninterval = 0.5\nspeed = 1.0\nspin = 20.0\n"
-                                 "[solver]\ntimestep = 0.0005\niterations = 20\n"
-                                 "[output]\ncheckpoint_every = 4\ncheckpoint_interval = 0\n");
-  const CommandResult whole = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("whole"));
-  ASSERT_EQ(whole.exit_status, 0) << whole.output;
-  const std::string killed = dir.file("killed");
-  kill_after_first_checkpoint(dir.file("s.toml"), killed);
+  expect_resumed_run_as_whole(dir,
+                              "seed = 3\n"
+                              "[container]\nkind = \"corner\"\nedge = 0.15\n"
+                              "[particles]\nshape = \"cube\"\ncount = 16\nedge = 0.016\nrounding = 0.0016\n"
+                              "[feed]\ninterval = 0.5\nspeed = 1.0\nspin = 20.0\n"
+                              "[solver]\ntimestep = 0.0005\niterations = 20\n"
+                              "[output]\ncheckpoint_every = 4\ncheckpoint_interval = 0\n",
+                              {"packing.dump", "timeseries.csv", "alignment.csv", "dice_alignment.csv", "healing.csv"});
   if (HasFatalFailure()) return;
-  const CommandResult resumed = run_packsim("run --resume " + killed);
-  ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
-  for (const char* file : {"packing.dump", "timeseries.csv", "alignment.csv", "dice_alignment.csv", "healing.csv"}) {
-    EXPECT_EQ(read_text(killed + "/" + file), read_text(dir.file("whole/") + file)) << file << " differs";
-  }
+  const std::string killed = dir.file("killed");
   EXPECT_EQ(read_json(dir.file("whole/summary.json"))["alignment_over_time"],
             read_json(killed + "/summary.json")["alignment_over_time"]);
 }
@@ -103,23 +103,16 @@ TEST(Resume, KilledShakenRunEndsExactlyAsTheUninterruptedOne) {
   // before the first checkpoint at 0.5 s).
   for (const char* stop : {"5.0", "0.2"}) {
     TempDir dir;
-    write_text(dir.file("s.toml"), std::string("seed = 5\n"
-                                               "[container]\nkind = \"tetra1\"\nedge = 0.06\n"
-                                               "[particles]\ncount = 40\ndiameter = 0.005\n"
-                                               "[feed]\ninterval = 0.1\n"
-                                               "[output]\ncheckpoint_every = 5\ncheckpoint_interval = 0\n"
-                                               "[vibration]\namplitude = 0.001\nfrequency = 30\nstop = ") +
-                                       stop + "\n");
-    const CommandResult whole = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("whole"));
-    ASSERT_EQ(whole.exit_status, 0) << whole.output;
-    const std::string killed = dir.file("killed");
-    kill_after_first_checkpoint(dir.file("s.toml"), killed);
+    const std::string scenario = std::string("seed = 5\n"
+                                             "[container]\nkind = \"tetra1\"\nedge = 0.06\n"
+                                             "[particles]\ncount = 40\ndiameter = 0.005\n"
+                                             "[feed]\ninterval = 0.1\n"
+                                             "[output]\ncheckpoint_every = 5\ncheckpoint_interval = 0\n"
+                                             "[vibration]\namplitude = 0.001\nfrequency = 30\nstop = ") +
+                                 stop + "\n";
+    SCOPED_TRACE(std::string("stop ") + stop);
+    expect_resumed_run_as_whole(dir, scenario, {"packing.dump", "timeseries.csv"});
     if (HasFatalFailure()) return;
-    const CommandResult resumed = run_packsim("run --resume " + killed);
-    ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
-    for (const char* file : {"packing.dump", "timeseries.csv"}) {
-      EXPECT_EQ(read_text(killed + "/" + file), read_text(dir.file("whole/") + file)) << file << " differs, stop " << stop;
-    }
   }
 }
 

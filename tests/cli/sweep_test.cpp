@@ -2,7 +2,6 @@
 // a second sweep; the Slurm array script's per-task command, executed here, gives the same
 // table after --collect; bad campaigns exit 2 before anything runs.
 #include <cstdlib>
-#include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -19,24 +18,10 @@ std::string campaign(const std::string& out) {
          "[vary]\n\"feed.batch\" = [1, 3]\n[set]\n\"particles.count\" = 15\n";
 }
 
-std::vector<std::vector<std::string>> rows_of(const std::string& csv) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(csv);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::istringstream l(line);
-    std::string x;
-    while (std::getline(l, x, ',')) f.push_back(x);
-    rows.push_back(f);
-  }
-  return rows;
-}
-
 // The table without the columns that legitimately differ between two sweeps (wall time, dir).
 std::string outcome_columns(const std::string& csv) {
   std::string out;
-  for (const auto& r : rows_of(csv)) {
+  for (const auto& r : csv_rows(csv)) {
     for (size_t i = 0; i + 1 < r.size(); ++i) {
       if (i != 8) out += r[i] + ",";  // 8: wall_s
     }
@@ -50,7 +35,7 @@ TEST(Sweep, RunsTheGridInParallelIntoOneTableAndSkipsFinishedPoints) {
   write_text(dir.file("c.toml"), campaign(dir.file("out")));
   const CommandResult r = run_packsim("sweep " + dir.file("c.toml") + " --jobs 2");
   ASSERT_EQ(r.exit_status, 0) << r.output;
-  const auto rows = rows_of(read_text(dir.file("out/table.csv")));
+  const auto rows = csv_rows(read_text(dir.file("out/table.csv")));
   ASSERT_EQ(rows.size(), 1u + 4u);
   EXPECT_EQ(rows[0][1], "feed.batch");
   EXPECT_EQ(rows[0][2], "seed");
@@ -100,7 +85,7 @@ TEST(Sweep, AScenarioWithVaryAndSeeds) {
   const CommandResult r = run_packsim("sweep " + kScenario + " --vary particles.count=4,6 --seeds 1 --set feed.batch=2 --out " +
                                       dir.file("v"));
   ASSERT_EQ(r.exit_status, 0) << r.output;
-  const auto rows = rows_of(read_text(dir.file("v/table.csv")));
+  const auto rows = csv_rows(read_text(dir.file("v/table.csv")));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1][5], "4");
   EXPECT_EQ(rows[2][5], "6");

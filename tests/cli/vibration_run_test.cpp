@@ -2,7 +2,6 @@
 // every body stays awake and no time is skipped while it does, the particles stay inside,
 // the positions are written in the container's frame; without the section nothing of it
 // exists; bad settings exit 2.
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,14 +34,11 @@ TEST(VibrationRun, ShakesKeepsEverythingAwakeAndStaysInside) {
   EXPECT_EQ(s["status"], "settled") << "bodies sleep again once the shaking is over";
   EXPECT_GE(s["simulated_seconds"].get<double>(), 5.0) << "the run rests only after the shaking stops";
   // While the walls shake every body is awake (Bullet would not wake one resting on them).
-  std::istringstream ts(read_text(dir.file("run/timeseries.csv")));
-  std::string line;
-  std::getline(ts, line);  // header: t_s,particles,kinetic_energy_j,max_speed_m_per_s,eg,awake,steps
+  // timeseries.csv: t_s,particles,kinetic_energy_j,max_speed_m_per_s,eg,awake,steps
+  const auto rows = csv_rows(read_text(dir.file("run/timeseries.csv")));
   int shaking_rows = 0;
-  while (std::getline(ts, line)) {
-    std::vector<std::string> f;
-    std::istringstream l(line);
-    for (std::string x; std::getline(l, x, ',');) f.push_back(x);
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const std::vector<std::string>& f = rows[i];
     if (std::stod(f[0]) >= 2.0 && std::stod(f[0]) < 5.0) {
       ++shaking_rows;
       EXPECT_EQ(f[5], f[1]) << "asleep on a shaken floor at t = " << f[0];

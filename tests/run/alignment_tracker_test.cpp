@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/packing_analysis.h"
 #include "run/alignment_tracker.h"
 #include "run/prepare_run.h"
 #include "run/run_driver.h"
@@ -55,7 +56,8 @@ TEST_F(AlignmentTrackerTest, ATurnedDieIsKnockedOutAndHealedWhenTurnedBack) {
   tracker.on_batch(at(1.0, nine));
   tracker.on_batch(at(2.0, *settled_));
   tracker.on_batch(at(3.0, turned));
-  tracker.finish(at(4.0, *settled_));
+  const Snapshot final_packing = at(4.0, *settled_);
+  tracker.finish(final_packing, analyze_packing(final_packing, run_->spec, run_->container));
 
   ASSERT_EQ(tracker.events().size(), 2u);
   const AlignmentEvent& out = tracker.events()[0];

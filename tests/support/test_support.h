@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace packsim::test {
 
@@ -30,5 +31,8 @@ CommandResult run_packsim(const std::string& args);
 std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& text);
 bool file_exists(const std::string& path);
+
+// The lines of a CSV text split at commas (no quoting), header first.
+std::vector<std::vector<std::string>> csv_rows(const std::string& text);
 
 }  // namespace packsim::test
