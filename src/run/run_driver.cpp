@@ -40,6 +40,10 @@ WorldSettings world_settings(const ScenarioSpec& spec) {
   w.sleep_angular_rad_per_s = spec.solver.sleep_angular_rad_per_s.value();
   w.sleep_time_s = spec.solver.sleep_time_s;
   w.ccd = spec.solver.ccd;
+  w.friction = spec.solver.friction;
+  w.contact_erp = spec.solver.erp;
+  w.contact_cfm = spec.solver.cfm;
+  w.restitution_threshold_m_per_s = spec.solver.restitution_threshold_m_per_s.value();
   w.moving_walls = spec.vibration.amplitude_m.has_value();
   // Bullet does not wake a body resting on a moving wall: while the walls shake, none sleeps
   // (the loop lets them once the shaking is over).

@@ -62,6 +62,7 @@ inline constexpr std::array kContainerKinds{
     ContainerKind::Hull,   ContainerKind::Mesh};
 inline constexpr std::array kParticleShapes{ParticleShape::Sphere, ParticleShape::Cube};
 inline constexpr std::array kPrecisions{Precision::Float, Precision::Double};
+inline constexpr std::array kFrictionModels{FrictionModel::Sliding, FrictionModel::Anchored};
 inline constexpr std::array kStopWhens{StopWhen::Settled, StopWhen::Time};
 
 // Containers sized by Table 1's edge 'a'.
@@ -143,6 +144,12 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
   v.optional_number("thaw_distance", s.thaw_distance_m,
                     Key::in("m").unset_means(kDefaultThawDistanceSizes * particle_size_m(particles), "1.2 particle sizes"));
   v.number("freeze_interval", s.freeze_interval_s, Key::in("s"));
+  v.choice("friction", s.friction, kFrictionModels, Key{});
+  v.number("erp", s.erp, Key{});
+  v.number("cfm", s.cfm, Key{});
+  v.optional_number("restitution_threshold", s.restitution_threshold_m_per_s,
+                    Key::in("m/s").unset_means(kDefaultRestitutionThresholdSizesPerS * particle_size_m(particles),
+                                               "0.2 particle sizes per second"));
   v.boolean("ccd", s.ccd, Key{});
 }
 

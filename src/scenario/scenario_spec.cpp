@@ -16,6 +16,10 @@ double sleep_linear_m_per_s(const ScenarioSpec& s) {
 double sleep_angular_rad_per_s(const ScenarioSpec& s) {
   return s.solver.sleep_angular_rad_per_s.value_or(kDefaultSleepAngularRadPerS);
 }
+double restitution_threshold_m_per_s(const ScenarioSpec& s) {
+  return s.solver.restitution_threshold_m_per_s.value_or(kDefaultRestitutionThresholdSizesPerS * particle_size_m(s.particles));
+}
+
 double rest_speed_m_per_s(const ScenarioSpec& s) {
   return s.stop.rest_speed_m_per_s.value_or(default_rest_speed_m_per_s(s.particles));
 }

@@ -4,6 +4,7 @@
 // Every field and its scenario key, unit and default is documented in scenarios/README.md.
 #pragma once
 
+#include "sim/friction_model.h"
 #include <array>
 #include <cstdint>
 #include <map>
@@ -87,6 +88,14 @@ struct SolverSpec {
   std::optional<double> freeze_distance_m;  // default: 3 particle sizes
   std::optional<double> thaw_distance_m;    // default: kDefaultThawDistanceSizes particle sizes
   double freeze_interval_s = 0.05;
+  // Contact solver tuning (docs/accuracy.md): how friction rows are built, the fraction of a
+  // penetration corrected per step (Bullet's contact ERP), the constraint force mixing of
+  // contacts (Bullet's global CFM, in its internal units: length = particle size, mass = one
+  // particle), and the impact speed below which a contact is inelastic.
+  FrictionModel friction = FrictionModel::Sliding;
+  double erp = 0.2;
+  double cfm = 0.0;
+  std::optional<double> restitution_threshold_m_per_s;  // default: 0.2 particle sizes per second
   bool ccd = true;  // continuous collision detection for bodies faster than half their size per step
 };
 
@@ -163,11 +172,15 @@ double sleep_angular_rad_per_s(const ScenarioSpec& s);  // default: kDefaultSlee
 double rest_speed_m_per_s(const ScenarioSpec& s);      // default: 1 particle size per second
 double freeze_distance_m(const ScenarioSpec& s);       // default: 3 particle sizes
 double thaw_distance_m(const ScenarioSpec& s);         // default: kDefaultThawDistanceSizes
+double restitution_threshold_m_per_s(const ScenarioSpec& s);  // default: kDefaultRestitutionThresholdSizesPerS
 
 // The defaults themselves, for the writer and the docs.
 double default_sleep_linear_m_per_s(const ParticlesSpec& p);
 double default_rest_speed_m_per_s(const ParticlesSpec& p);
 inline constexpr double kDefaultSleepAngularRadPerS = 6.0;
+// Bullet's restitution threshold is 0.2 of its length units per second; packsim's length
+// unit is the particle size, so this is the default in particle sizes per second.
+inline constexpr double kDefaultRestitutionThresholdSizesPerS = 0.2;
 // Freezing distances in particle sizes (docs/performance.md measures the choice).
 inline constexpr double kDefaultFreezeDistanceSizes = 3.0;
 inline constexpr double kDefaultThawDistanceSizes = 1.2;

@@ -174,6 +174,9 @@ void check_solver(Checker& c, const SolverSpec& s) {
   c.optional_greater("solver.thaw_distance", s.thaw_distance_m, 0);
   c.greater("solver.freeze_interval", s.freeze_interval_s, 0);
   c.greater("solver.sleep_time", s.sleep_time_s, 0);
+  if (!(s.erp > 0 && s.erp <= 1)) c.fail("solver.erp", "must be in (0, 1]", s.erp);
+  c.at_least("solver.cfm", s.cfm, 0);
+  c.optional_at_least("solver.restitution_threshold", s.restitution_threshold_m_per_s, 0);
 }
 
 void check_stop(Checker& c, const StopSpec& s) {

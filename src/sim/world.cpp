@@ -81,6 +81,15 @@ struct World::Impl {
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = settings.iterations;
     info.m_splitImpulse = settings.split_impulse ? 1 : 0;
+    info.m_erp2 = btScalar(settings.contact_erp);
+    info.m_globalCfm = btScalar(settings.contact_cfm);
+    if (settings.restitution_threshold_m_per_s) {
+      info.m_restitutionVelocityThreshold = btScalar(*settings.restitution_threshold_m_per_s / velocity_unit);
+    }
+    if (settings.friction == FrictionModel::Anchored) {
+      info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING |
+                           SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
+    }
     world->getDispatchInfo().m_deterministicOverlappingPairs = settings.deterministic_pairs;
     // Bullet recomputes every object's bounding box each step unless told not to; static and
     // sleeping bodies do not move, and with thousands of frozen bodies that scan would be

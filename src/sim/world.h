@@ -17,6 +17,7 @@
 
 #include "geometry/plane.h"
 #include "geometry/triangle_mesh.h"
+#include "sim/friction_model.h"
 
 namespace packsim {
 
@@ -36,6 +37,16 @@ struct WorldSettings {
   // Continuous collision detection: a body that moves more than half its size in one step is
   // swept, so a fast particle cannot pass through a wall or a particle between two steps.
   bool ccd = true;
+  // Contact solver tuning (docs/accuracy.md). Friction rows per contact (friction_model.h);
+  // the fraction of a penetration corrected per step (Bullet's contact ERP, m_erp2); the
+  // constraint force mixing of every contact (Bullet's m_globalCfm, in internal units:
+  // length = length_unit_m, mass = mass_unit_kg, so 1 / cfm = dt k + c of a contact spring);
+  // and the impact speed below which a contact is inelastic (unset: Bullet's 0.2 length units
+  // per second).
+  FrictionModel friction = FrictionModel::Sliding;
+  double contact_erp = 0.2;
+  double contact_cfm = 0.0;
+  std::optional<double> restitution_threshold_m_per_s;
   // The walls can be moved (vibration): they are kinematic bodies, whose velocity Bullet
   // derives from each step's displacement and the contacts see. Off: static walls.
   bool moving_walls = false;

@@ -70,6 +70,10 @@ freeze = true
 freeze_distance = 0.012
 thaw_distance = 0.008
 freeze_interval = 0.1
+friction = "anchored"
+erp = 0.4
+cfm = 0.001
+restitution_threshold = 0.03
 ccd = false
 
 [stop]
@@ -173,6 +177,10 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(v.thaw_distance_m, 0.008);
   EXPECT_EQ(v.freeze_interval_s, 0.1);
   EXPECT_FALSE(v.ccd);
+  EXPECT_EQ(v.friction, FrictionModel::Anchored);
+  EXPECT_EQ(v.erp, 0.4);
+  EXPECT_EQ(v.cfm, 0.001);
+  EXPECT_EQ(v.restitution_threshold_m_per_s, 0.03);
 
   EXPECT_EQ(s.stop.when, StopWhen::Time);
   EXPECT_EQ(s.stop.time_s, 12.5);

@@ -127,6 +127,70 @@ TEST(Incline, CubeSlidesWithFriction) {
   EXPECT_GT(bottom_axis.dot(normal), std::cos(1.0 * kPi / 180));
 }
 
+// Anchored friction (two fixed rows per contact point, friction_model.h) clamps each row at
+// mu N, so a cube sliding at an angle to its rows feels between mu N and sqrt(2) mu N.
+TEST(Incline, CubeSlidesWithAnchoredFrictionWithinItsFrictionPyramid) {
+  const double theta = 30.0 * kPi / 180, mu = 0.3, t_s = 0.3, edge = 0.01;
+  WorldSettings settings = test_settings(1e-3, edge);
+  settings.friction = FrictionModel::Anchored;
+  World w(settings);
+  ContactMaterial m;
+  m.friction = mu;
+  m.rolling_friction = 0.0;
+  m.restitution = 0.0;
+  w.add_wall_planes({incline(theta)}, m);
+  const Eigen::Vector3d normal = incline(theta).normal;
+  const Eigen::Vector3d down(-std::cos(theta), 0, -std::sin(theta));
+  BodySpec c;
+  c.shape = BodyShape::Box;
+  c.half_extents_m = Eigen::Vector3d::Constant(edge / 2);
+  c.rounding_m = 0.02 * edge;
+  c.mass_kg = 2500 * std::pow(edge, 3);
+  c.position_m = normal * (edge / 2);
+  c.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
+  c.material = m;
+  const BodyId b = w.add_body(c);
+  run_for(w, t_s);
+  const double travelled = (w.state(b).position_m - c.position_m).dot(down);
+  const double coulomb = 0.5 * kG * (std::sin(theta) - mu * std::cos(theta)) * t_s * t_s;
+  const double pyramid = 0.5 * kG * (std::sin(theta) - std::sqrt(2.0) * mu * std::cos(theta)) * t_s * t_s;
+  const Eigen::Vector3d side = w.state(b).orientation * Eigen::Vector3d(1, 0, 0);
+  std::printf("anchored: travelled %.3f of the Coulomb distance (pyramid bound %.3f), yaw %.2f deg\n",
+              travelled / coulomb, pyramid / coulomb,
+              std::acos(std::min(1.0, side.dot(Eigen::Vector3d(std::cos(theta), 0, std::sin(theta))))) * 180 / kPi);
+  EXPECT_LE(travelled, 1.02 * coulomb);
+  EXPECT_GE(travelled, 0.98 * pyramid);
+}
+
+// Impacts slower than solver.restitution_threshold are inelastic; faster ones rebound.
+TEST(Restitution, ImpactsSlowerThanTheThresholdDoNotBounce) {
+  const double drop_m = 0.2 * kD;  // impact at sqrt(2 g h) = 0.14 m/s
+  const double impact_m_per_s = std::sqrt(2 * kG * drop_m);
+  for (const double threshold : {0.5 * impact_m_per_s, 2.0 * impact_m_per_s}) {
+    WorldSettings settings = test_settings(1e-3);
+    settings.restitution_threshold_m_per_s = threshold;
+    World w(settings);
+    ContactMaterial bouncy;
+    bouncy.rolling_friction = 0.0;
+    bouncy.restitution = 0.8;
+    w.add_wall_planes({Plane{{0, 0, 1}, 0.0}}, bouncy);
+    BodySpec s = sphere_at({0, 0, kD / 2 + drop_m});
+    s.material = bouncy;
+    const BodyId b = w.add_body(s);
+    double up_m_per_s = 0;
+    for (int i = 0; i < 200; ++i) {
+      w.step();
+      up_m_per_s = std::max(up_m_per_s, w.state(b).velocity_m_per_s.z());
+    }
+    if (threshold < impact_m_per_s) {
+      // Rebound speed e v; at 1 ms Bullet's speculative contact takes a little (docs/accuracy.md).
+      EXPECT_NEAR(up_m_per_s, 0.8 * impact_m_per_s, 0.15 * 0.8 * impact_m_per_s) << "threshold " << threshold;
+    } else {
+      EXPECT_LT(up_m_per_s, 0.05 * impact_m_per_s) << "threshold " << threshold;
+    }
+  }
+}
+
 TEST(EffectSelection, NoRollingFrictionMeansNoRollingRows) {
   for (double mu_r : {0.0, 0.01}) {
     World w(test_settings(1e-3));
