@@ -5,7 +5,7 @@ target_link_libraries(bench_analysis PRIVATE packsim_core benchmark::benchmark)
 target_include_directories(bench_analysis PRIVATE ${VORO_INCLUDE_DIR})
 
 # Wall time per dropped particle as the bed grows (docs/performance.md); needs CLI11 only.
-add_executable(bench_scale scale_bench.cpp)
+add_executable(bench_scale scale_bench.cpp bullet_heap.cpp)
 target_link_libraries(bench_scale PRIVATE packsim_core packsim_sim_float CLI11::CLI11)
 
 # Bullet's task schedulers as linked, and btDiscreteDynamicsWorld vs btDiscreteDynamicsWorldMt

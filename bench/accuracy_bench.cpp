@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,10 @@ using namespace packsim;
 
 constexpr double kG = 9.81, kPi = 3.14159265358979323846, kD = 0.005;
 
+struct Knobs;
 struct Setting {
   std::string name;
-  std::function<void(WorldSettings&)> apply;
+  std::function<void(Knobs&)> apply;
 };
 
 WorldSettings base_settings() {
@@ -45,23 +47,32 @@ WorldSettings base_settings() {
   return s;
 }
 
-BodySpec sphere_at(const Eigen::Vector3d& p, double restitution = 0.5, double friction = 0.3) {
-  BodySpec b;
-  b.radius_m = kD / 2;
-  b.mass_kg = 2500 * kPi * std::pow(kD, 3) / 6;
-  b.position_m = p;
-  b.material.rolling_friction = 0;
-  b.material.restitution = restitution;
-  b.material.friction = friction;
-  return b;
-}
+// One setting of the study: the engine's settings, and what the bodies carry: an optional
+// soft contact (stiffness and damping of every body and wall) and the cube's rounding, which
+// is its collision margin. (A sphere's margin is its radius in Bullet: no knob.)
+struct Knobs {
+  WorldSettings world = base_settings();
+  std::optional<double> stiffness_n_per_m, damping_n_s_per_m;
+  double cube_rounding_edges = 0.1;
+};
 
-ContactMaterial wall(double restitution = 0.5, double friction = 0.3) {
+ContactMaterial wall(const Knobs& k, double restitution = 0.5, double friction = 0.3) {
   ContactMaterial m;
   m.rolling_friction = 0;
   m.restitution = restitution;
   m.friction = friction;
+  m.stiffness_n_per_m = k.stiffness_n_per_m;
+  m.damping_n_s_per_m = k.damping_n_s_per_m;
   return m;
+}
+
+BodySpec sphere_at(const Knobs& k, const Eigen::Vector3d& p, double restitution = 0.5, double friction = 0.3) {
+  BodySpec b;
+  b.radius_m = kD / 2;
+  b.mass_kg = 2500 * kPi * std::pow(kD, 3) / 6;
+  b.position_m = p;
+  b.material = wall(k, restitution, friction);
+  return b;
 }
 
 struct Outcome {
@@ -75,9 +86,9 @@ void run_for(World& w, double t_s, long& steps) {
   steps += n;
 }
 
-Outcome free_fall(const WorldSettings& s) {
-  World w(s);
-  const BodyId b = w.add_body(sphere_at({0, 0, 0.5}));
+Outcome free_fall(const Knobs& k) {
+  World w(k.world);
+  const BodyId b = w.add_body(sphere_at(k, {0, 0, 0.5}));
   Outcome o;
   run_for(w, 0.3, o.steps);
   const double fallen = 0.5 * kG * 0.09;
@@ -85,11 +96,12 @@ Outcome free_fall(const WorldSettings& s) {
   return o;
 }
 
-Outcome bounce(const WorldSettings& s) {
+Outcome bounce(const Knobs& k) {
+  const WorldSettings& s = k.world;
   World w(s);
-  w.add_wall_planes({Plane{{0, 0, 1}, 0.0}}, wall());
+  w.add_wall_planes({Plane{{0, 0, 1}, 0.0}}, wall(k));
   const double h0 = 5 * kD;
-  const BodyId b = w.add_body(sphere_at({0, 0, h0 + kD / 2}));
+  const BodyId b = w.add_body(sphere_at(k, {0, 0, h0 + kD / 2}));
   Outcome o;
   double apex = 0;
   bool bounced = false;
@@ -111,12 +123,12 @@ Outcome bounce(const WorldSettings& s) {
 
 Plane incline(double theta) { return Plane{{-std::sin(theta), 0, std::cos(theta)}, 0.0}; }
 
-Outcome roll(const WorldSettings& s) {
+Outcome roll(const Knobs& k) {
   const double theta = 20 * kPi / 180, t = 0.3;
-  World w(s);
-  w.add_wall_planes({incline(theta)}, wall(0, 0.5));
+  World w(k.world);
+  w.add_wall_planes({incline(theta)}, wall(k, 0, 0.5));
   const Eigen::Vector3d n(-std::sin(theta), 0, std::cos(theta));
-  const BodyId b = w.add_body(sphere_at(n * (kD / 2), 0, 0.5));
+  const BodyId b = w.add_body(sphere_at(k, n * (kD / 2), 0, 0.5));
   Outcome o;
   run_for(w, t, o.steps);
   const double a = 2 * (w.state(b).position_m - n * (kD / 2)).norm() / (t * t);
@@ -125,19 +137,19 @@ Outcome roll(const WorldSettings& s) {
   return o;
 }
 
-Outcome slide(const WorldSettings& s) {
+Outcome slide(const Knobs& k) {
   const double theta = 30 * kPi / 180, mu = 0.2, t = 0.3, e = 0.016;
-  WorldSettings cube_units = s;
+  WorldSettings cube_units = k.world;
   cube_units.length_unit_m = e;
   cube_units.mass_unit_kg = 1200 * e * e * e;
   World w(cube_units);
-  w.add_wall_planes({incline(theta)}, wall(0, mu));
+  w.add_wall_planes({incline(theta)}, wall(k, 0, mu));
   BodySpec b;
   b.shape = BodyShape::Box;
   b.half_extents_m = Eigen::Vector3d::Constant(e / 2);
-  b.rounding_m = 0.1 * e;
+  b.rounding_m = k.cube_rounding_edges * e;
   b.mass_kg = cube_units.mass_unit_kg;
-  b.material = wall(0, mu);
+  b.material = wall(k, 0, mu);
   const Eigen::Vector3d n(-std::sin(theta), 0, std::cos(theta));
   b.position_m = n * (e / 2);
   b.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
@@ -150,15 +162,15 @@ Outcome slide(const WorldSettings& s) {
   return o;
 }
 
-Outcome pocket(const WorldSettings& s) {
-  World w(s);
+Outcome pocket(const Knobs& k) {
+  World w(k.world);
   const double r = kD / std::sqrt(3.0);  // three touching spheres on a circle of radius d / sqrt 3
-  for (int k = 0; k < 3; ++k) {
-    const double phi = 2 * kPi * k / 3;
-    w.freeze(w.add_body(sphere_at({r * std::cos(phi), r * std::sin(phi), 0}, 0)));
+  for (int i = 0; i < 3; ++i) {
+    const double phi = 2 * kPi * i / 3;
+    w.freeze(w.add_body(sphere_at(k, {r * std::cos(phi), r * std::sin(phi), 0}, 0)));
   }
   // Released just above its rest height, restitution 0: it settles rather than bouncing out.
-  const BodyId top = w.add_body(sphere_at({0.0001, 0.00005, 0.85 * kD}, 0));
+  const BodyId top = w.add_body(sphere_at(k, {0.0001, 0.00005, 0.85 * kD}, 0));
   Outcome o;
   run_for(w, 1.0, o.steps);
   o.error = std::abs(w.state(top).position_m.z() - kD * std::sqrt(2.0 / 3.0)) / kD;  // in d
@@ -169,14 +181,14 @@ struct CrystalOutcome {
   Outcome drift, overlap;
 };
 
-CrystalOutcome crystal(const WorldSettings& s) {
+CrystalOutcome crystal(const Knobs& k) {
   ContainerSpec hsp;  // the default scenario's HSP (Table 1 No. 1, edge 30 d)
   hsp.kind = ContainerKind::Tetra1;
   hsp.edge_m = 0.15;
-  World w(s);
-  w.add_wall_planes(build_container(hsp, ".").wall_planes(), wall());
+  World w(k.world);
+  w.add_wall_planes(build_container(hsp, ".").wall_planes(), wall(k));
   const std::vector<LatticeNode> nodes = hsp_fcc_nodes(kD, 8);
-  for (const LatticeNode& n : nodes) w.add_body(sphere_at(n.position_m));
+  for (const LatticeNode& n : nodes) w.add_body(sphere_at(k, n.position_m));
   CrystalOutcome c;
   run_for(w, 10.0, c.drift.steps);
   for (BodyId id = 0; id < w.body_count(); ++id) {
@@ -194,6 +206,12 @@ CrystalOutcome crystal(const WorldSettings& s) {
 
 }  // namespace
 
+std::string shortest(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"Errors on reference problems with known answers, and their cost, for each solver setting "
                "(docs/accuracy.md). CSV on stdout."};
@@ -201,24 +219,55 @@ int main(int argc, char** argv) {
   app.add_option("--only", only, "Run only the setting of this name");
   CLI11_PARSE(app, argc, argv);
 
-  std::vector<Setting> settings = {{"default", [](WorldSettings&) {}}};
+  auto world = [](auto f) { return [f](Knobs& k) { f(k.world); }; };
+  std::vector<Setting> settings = {{"default", [](Knobs&) {}}};
   for (double hz : {240.0, 500.0, 2000.0, 5000.0, 10000.0}) {
-    settings.push_back({"dt=1/" + std::to_string(int(hz)), [hz](WorldSettings& s) { s.timestep_s = 1 / hz; }});
+    settings.push_back({"dt=1/" + std::to_string(int(hz)), world([hz](WorldSettings& s) { s.timestep_s = 1 / hz; })});
   }
-  settings.push_back({"substeps=4", [](WorldSettings& s) { s.substeps = 4; }});
+  settings.push_back({"substeps=4", world([](WorldSettings& s) { s.substeps = 4; })});
   for (int it : {5, 20, 50, 100}) {
-    settings.push_back({"iterations=" + std::to_string(it), [it](WorldSettings& s) { s.iterations = it; }});
+    settings.push_back({"iterations=" + std::to_string(it), world([it](WorldSettings& s) { s.iterations = it; })});
   }
-  settings.push_back({"split_impulse=off", [](WorldSettings& s) { s.split_impulse = false; }});
-  settings.push_back({"ccd=off", [](WorldSettings& s) { s.ccd = false; }});
-  settings.push_back({"sleeping=on", [](WorldSettings& s) { s.sleeping = true; }});
+  settings.push_back({"split_impulse=off", world([](WorldSettings& s) { s.split_impulse = false; })});
+  settings.push_back({"ccd=off", world([](WorldSettings& s) { s.ccd = false; })});
+  settings.push_back({"friction=anchored", world([](WorldSettings& s) { s.friction = FrictionModel::Anchored; })});
+  for (double erp : {0.05, 0.5, 0.8}) {
+    settings.push_back({"erp=" + shortest(erp), world([erp](WorldSettings& s) { s.contact_erp = erp; })});
+  }
+  for (double cfm : {1e-5, 1e-4, 1e-3}) {
+    settings.push_back({"cfm=" + shortest(cfm), world([cfm](WorldSettings& s) { s.contact_cfm = cfm; })});
+  }
+  // 2 g dt: the speed one step of gravity gives, twice; Bullet's own default is 0.2 d/s.
+  settings.push_back({"restitution_threshold=2g*dt", world([](WorldSettings& s) {
+                        s.restitution_threshold_m_per_s = 2 * kG * s.timestep_s;
+                      })});
+  // Soft contact: every body and wall carries k and c (pairs mix in series: k/2, c/2), damping
+  // for a restitution near 0.5 (damping ratio 0.2 of the pair).
+  for (double k_n_per_m : {1e2, 1e3, 1e4}) {
+    settings.push_back({"soft k=" + shortest(k_n_per_m) + " N/m", [k_n_per_m](Knobs& k) {
+                          k.stiffness_n_per_m = k_n_per_m;
+                          k.damping_n_s_per_m = 2 * 0.2 * std::sqrt(k_n_per_m * k.world.mass_unit_kg);
+                        }});
+  }
+  for (double r : {0.025, 0.0}) {
+    settings.push_back({"cube rounding=" + shortest(r) + " e", [r](Knobs& k) { k.cube_rounding_edges = r; }});
+  }
+  settings.push_back({"sleeping=on", world([](WorldSettings& s) { s.sleeping = true; })});
+  for (double v_d : {1.0, 10.0}) {
+    settings.push_back({"sleeping=on sleep_linear=" + shortest(v_d) + " d/s",
+                        world([v_d](WorldSettings& s) { s.sleeping = true, s.sleep_linear_m_per_s = v_d * kD; })});
+  }
+  for (double t : {0.02, 0.5}) {
+    settings.push_back({"sleeping=on sleep_time=" + shortest(t) + " s",
+                        world([t](WorldSettings& s) { s.sleeping = true, s.sleep_time_s = t; })});
+  }
 
   std::printf("# precision %s, Bullet %d\n", World::bullet_precision(), World::bullet_version());
   std::printf("setting,free_fall,bounce,roll,slide,pocket_d,crystal_drift_d,crystal_overlap_d,steps,wall_s,wall_ratio\n");
   double default_wall = 0;
   for (const Setting& setting : settings) {
     if (!only.empty() && setting.name != only && setting.name != "default") continue;
-    WorldSettings s = base_settings();
+    Knobs s;
     setting.apply(s);
     const auto start = std::chrono::steady_clock::now();
     const Outcome f = free_fall(s), b = bounce(s), r = roll(s), sl = slide(s), p = pocket(s);

@@ -2,7 +2,8 @@
 // Runs a scenario in-process and timestamps the moment the feed count crosses each multiple
 // of --bin, so the cost of particles 1000-2000 and of 14000-15000 come from the same process
 // on the same machine load: their ratio is the number docs/performance.md reports, the
-// absolute seconds are context. Also prints peak resident memory per particle.
+// absolute seconds are context. Also prints peak resident memory per particle, and how much
+// of it is Bullet's own heap (bullet_heap.h).
 #include <sys/resource.h>
 
 #include <chrono>
@@ -13,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bullet_heap.h"
 #include "io/lammps_dump.h"
 #include "run/prepare_run.h"
 #include "run/run_driver.h"
@@ -78,6 +80,7 @@ int main(int argc, char** argv) {
   app.add_option("--bin", bin, "particles per row")->check(CLI::PositiveNumber);
   app.add_option("--dump", dump_path, "also write the final packing here (LAMMPS dump, for packsim analyze)");
   CLI11_PARSE(app, argc, argv);
+  packsim::bench::count_bullet_heap();
 
   std::vector<packsim::Override> overrides;
   for (const std::string& s : sets) overrides.push_back(packsim::parse_override(s));
@@ -121,5 +124,13 @@ int main(int argc, char** argv) {
   std::printf("peak resident memory %.1f MiB; %.2f KiB per particle above the %.1f MiB before the run\n",
               rss_kib / 1024.0, double(rss_kib - rss_before_kib) / std::max(1, result.particles),
               rss_before_kib / 1024.0);
+  // What packsim holds beyond Bullet: the growth of the process minus Bullet's peak heap (an
+  // upper bound on packsim's share: malloc's own per-block overhead is counted as packsim's).
+  const packsim::bench::BulletHeap h = packsim::bench::bullet_heap();
+  const double n = std::max(1, result.particles);
+  std::printf("Bullet's heap: peak %.1f MiB (%.2f KiB per particle), %.1f MiB at the end, %zu allocations\n",
+              h.peak_bytes / 1048576.0, h.peak_bytes / 1024.0 / n, h.live_bytes / 1048576.0, h.allocations);
+  std::printf("beyond Bullet's heap: %.2f KiB per particle\n",
+              (double(rss_kib - rss_before_kib) - h.peak_bytes / 1024.0) / n);
   return 0;
 }
