@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #include "geometry/container_factory.h"
@@ -230,6 +232,12 @@ int main(int argc, char** argv) {
   }
   settings.push_back({"split_impulse=off", world([](WorldSettings& s) { s.split_impulse = false; })});
   settings.push_back({"ccd=off", world([](WorldSettings& s) { s.ccd = false; })});
+  settings.push_back({"speculative_contacts=off", world([](WorldSettings& s) { s.speculative_contacts = false; })});
+  for (double hz : {2000.0, 10000.0}) {
+    settings.push_back({"speculative_contacts=off dt=1/" + std::to_string(int(hz)), world([hz](WorldSettings& s) {
+                          s.speculative_contacts = false, s.timestep_s = 1 / hz;
+                        })});
+  }
   settings.push_back({"friction=anchored", world([](WorldSettings& s) { s.friction = FrictionModel::Anchored; })});
   for (double erp : {0.05, 0.5, 0.8}) {
     settings.push_back({"erp=" + shortest(erp), world([erp](WorldSettings& s) { s.contact_erp = erp; })});
@@ -264,20 +272,32 @@ int main(int argc, char** argv) {
 
   std::printf("# precision %s, Bullet %d\n", World::bullet_precision(), World::bullet_version());
   std::printf("setting,free_fall,bounce,roll,slide,pocket_d,crystal_drift_d,crystal_overlap_d,steps,wall_s,wall_ratio\n");
-  double default_wall = 0;
+  // The defaults run first and again last: the first run also warms caches and the CPU's
+  // clock, so each ratio is to the mean of the two (both are printed).
+  settings.push_back({"default (again)", [](Knobs&) {}});
+  std::vector<std::string> rows;
+  std::vector<double> walls;
+  double default_wall_sum = 0;
+  int default_runs = 0;
   for (const Setting& setting : settings) {
-    if (!only.empty() && setting.name != only && setting.name != "default") continue;
+    const bool is_default = setting.name.rfind("default", 0) == 0;
+    if (!only.empty() && setting.name != only && !is_default) continue;
     Knobs s;
     setting.apply(s);
     const auto start = std::chrono::steady_clock::now();
     const Outcome f = free_fall(s), b = bounce(s), r = roll(s), sl = slide(s), p = pocket(s);
     const CrystalOutcome c = crystal(s);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (setting.name == "default") default_wall = wall;
+    if (is_default) default_wall_sum += wall, ++default_runs;
     const long steps = f.steps + b.steps + r.steps + sl.steps + p.steps + c.drift.steps;
-    std::printf("%s,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%ld,%.3f,%.3f\n", setting.name.c_str(), f.error, b.error, r.error,
-                sl.error, p.error, c.drift.error, c.overlap.error, steps, wall, wall / default_wall);
-    std::fflush(stdout);
+    char row[512];
+    std::snprintf(row, sizeof row, "%s,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%ld,%.3f", setting.name.c_str(), f.error, b.error,
+                  r.error, sl.error, p.error, c.drift.error, c.overlap.error, steps, wall);
+    rows.push_back(row);
+    walls.push_back(wall);
+    if (isatty(2)) std::fprintf(stderr, "%s\n", row);  // progress, on a terminal only
   }
+  const double default_wall = default_wall_sum / default_runs;
+  for (size_t i = 0; i < rows.size(); ++i) std::printf("%s,%.3f\n", rows[i].c_str(), walls[i] / default_wall);
   return 0;
 }

@@ -44,6 +44,7 @@ WorldSettings world_settings(const ScenarioSpec& spec) {
   w.contact_erp = spec.solver.erp;
   w.contact_cfm = spec.solver.cfm;
   w.restitution_threshold_m_per_s = spec.solver.restitution_threshold_m_per_s.value();
+  w.speculative_contacts = spec.solver.speculative_contacts;
   w.moving_walls = spec.vibration.amplitude_m.has_value();
   // Bullet does not wake a body resting on a moving wall: while the walls shake, none sleeps
   // (the loop lets them once the shaking is over).

@@ -150,6 +150,7 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
   v.optional_number("restitution_threshold", s.restitution_threshold_m_per_s,
                     Key::in("m/s").unset_means(kDefaultRestitutionThresholdSizesPerS * particle_size_m(particles),
                                                "0.2 particle sizes per second"));
+  v.boolean("speculative_contacts", s.speculative_contacts, Key{});
   v.boolean("ccd", s.ccd, Key{});
 }
 

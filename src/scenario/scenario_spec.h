@@ -96,6 +96,7 @@ struct SolverSpec {
   double erp = 0.2;
   double cfm = 0.0;
   std::optional<double> restitution_threshold_m_per_s;  // default: 0.2 particle sizes per second
+  bool speculative_contacts = true;  // solve contact points before they touch (Bullet's default)
   bool ccd = true;  // continuous collision detection for bodies faster than half their size per step
 };
 

@@ -180,6 +180,9 @@ struct World::Impl {
     object->setRestitution(btScalar(m.restitution));
     object->setRollingFriction(btScalar(m.rolling_friction * data.radius));
     object->setSpinningFriction(0);
+    // Bullet solves a contact point from the moment it is found, up to the contact breaking
+    // distance before touching ("speculative"); 0 solves touching points only.
+    if (!settings.speculative_contacts) object->setContactProcessingThreshold(0);
     if (data.stiffness) {
       object->setContactStiffnessAndDamping(btScalar(*data.stiffness),
                                             btScalar(data.damping.value_or(0.0)));

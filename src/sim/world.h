@@ -47,6 +47,10 @@ struct WorldSettings {
   double contact_erp = 0.2;
   double contact_cfm = 0.0;
   std::optional<double> restitution_threshold_m_per_s;
+  // Solve contact points before they touch (Bullet's default). Off: only touching points are
+  // solved, so an impact keeps its whole approach speed to restitute, at the price of the
+  // penetration one step of approach makes (docs/accuracy.md, the bounce problem).
+  bool speculative_contacts = true;
   // The walls can be moved (vibration): they are kinematic bodies, whose velocity Bullet
   // derives from each step's displacement and the contacts see. Off: static walls.
   bool moving_walls = false;

@@ -74,6 +74,7 @@ friction = "anchored"
 erp = 0.4
 cfm = 0.001
 restitution_threshold = 0.03
+speculative_contacts = false
 ccd = false
 
 [stop]
@@ -181,6 +182,7 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(v.erp, 0.4);
   EXPECT_EQ(v.cfm, 0.001);
   EXPECT_EQ(v.restitution_threshold_m_per_s, 0.03);
+  EXPECT_FALSE(v.speculative_contacts);
 
   EXPECT_EQ(s.stop.when, StopWhen::Time);
   EXPECT_EQ(s.stop.time_s, 12.5);
