@@ -7,6 +7,7 @@
 //   pocket     a sphere settling on three touching fixed spheres: height vs d sqrt(2/3)
 //   crystal    the ideal 8-layer HSP crystal (204 spheres) left 10 s: largest drift (in d)
 //   overlap    the largest overlap in that crystal after 10 s (in d)
+//   column     20 dice standing face on face, 10 s: the top die's distance off the axis (in e)
 // and prints one CSV row per setting: errors (relative, or in d), steps, wall seconds, and the
 // wall time as a ratio to the defaults measured in the same invocation.
 // Usage: bench_accuracy [--only NAME]   (build/bench/bench_accuracy_double: the same, double Bullet)
@@ -179,6 +180,32 @@ Outcome pocket(const Knobs& k) {
   return o;
 }
 
+// A column: 20 rounded dice (0.1 e) standing face on face on a floor, 10 s: how far the top
+// die wanders off the axis, in edges (below 1: it stands; more: it fell and slid away).
+Outcome column(const Knobs& k) {
+  const double e = 0.01;
+  WorldSettings cube_units = k.world;
+  cube_units.length_unit_m = e;
+  cube_units.mass_unit_kg = 2500 * e * e * e;
+  World w(cube_units);
+  w.add_wall_planes({Plane{{0, 0, 1}, 0.0}}, wall(k));
+  BodyId top = 0;
+  for (int i = 0; i < 20; ++i) {
+    BodySpec b;
+    b.shape = BodyShape::Box;
+    b.half_extents_m = Eigen::Vector3d::Constant(e / 2);
+    b.rounding_m = 0.1 * e;
+    b.mass_kg = cube_units.mass_unit_kg;
+    b.material = wall(k);
+    b.position_m = {0, 0, (i + 0.5) * e};
+    top = w.add_body(b);
+  }
+  Outcome o;
+  run_for(w, 10.0, o.steps);
+  o.error = w.state(top).position_m.head<2>().norm() / e;
+  return o;
+}
+
 struct CrystalOutcome {
   Outcome drift, overlap;
 };
@@ -271,7 +298,7 @@ int main(int argc, char** argv) {
   }
 
   std::printf("# precision %s, Bullet %d\n", World::bullet_precision(), World::bullet_version());
-  std::printf("setting,free_fall,bounce,roll,slide,pocket_d,crystal_drift_d,crystal_overlap_d,steps,wall_s,wall_ratio\n");
+  std::printf("setting,free_fall,bounce,roll,slide,pocket_d,crystal_drift_d,crystal_overlap_d,column_e,steps,wall_s,wall_ratio\n");
   // The defaults run first and again last: the first run also warms caches and the CPU's
   // clock, so each ratio is to the mean of the two (both are printed).
   settings.push_back({"default (again)", [](Knobs&) {}});
@@ -287,12 +314,13 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const Outcome f = free_fall(s), b = bounce(s), r = roll(s), sl = slide(s), p = pocket(s);
     const CrystalOutcome c = crystal(s);
+    const Outcome col = column(s);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (is_default) default_wall_sum += wall, ++default_runs;
-    const long steps = f.steps + b.steps + r.steps + sl.steps + p.steps + c.drift.steps;
+    const long steps = f.steps + b.steps + r.steps + sl.steps + p.steps + c.drift.steps + col.steps;
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%ld,%.3f", setting.name.c_str(), f.error, b.error,
-                  r.error, sl.error, p.error, c.drift.error, c.overlap.error, steps, wall);
+    std::snprintf(row, sizeof row, "%s,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%ld,%.3f", setting.name.c_str(), f.error,
+                  b.error, r.error, sl.error, p.error, c.drift.error, c.overlap.error, col.error, steps, wall);
     rows.push_back(row);
     walls.push_back(wall);
     if (isatty(2)) std::fprintf(stderr, "%s\n", row);  // progress, on a terminal only
