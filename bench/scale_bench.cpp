@@ -4,6 +4,7 @@
 // on the same machine load: their ratio is the number docs/performance.md reports, the
 // absolute seconds are context. Also prints peak resident memory per particle, and how much
 // of it is Bullet's own heap (bullet_heap.h).
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <chrono>
@@ -34,6 +35,9 @@ struct Bin {
   int first = 0, last = 0;  // particles fed
   double wall_s = 0;
   std::int64_t steps = 0;
+  long peak_rss_kib = 0;  // of the process when the bin closed
+  double bullet_live_mib = 0;    // Bullet's heap then
+  double malloc_in_use_mib = 0;  // every live malloc block then (heap and mmap), Bullet's included
 };
 
 // Closes a bin each time the number of fed particles reaches the next multiple of `bin`.
@@ -54,7 +58,9 @@ class BinTimer : public packsim::RunObserver {
  private:
   void close(int particles, std::int64_t steps) {
     const Clock::time_point now = Clock::now();
-    bins_.push_back({first_, particles, std::chrono::duration<double>(now - last_).count(), steps - steps_});
+    bins_.push_back({first_, particles, std::chrono::duration<double>(now - last_).count(), steps - steps_, peak_rss_kib(),
+                     packsim::bench::bullet_heap().live_bytes / 1048576.0,
+                     (mallinfo2().uordblks + mallinfo2().hblkhd) / 1048576.0});
     first_ = particles;
     steps_ = steps;
     last_ = now;
@@ -91,8 +97,8 @@ int main(int argc, char** argv) {
   const packsim::RunResult result = packsim::run_simulation(run, timer);
   timer.finish(result.particles, result.steps);
 
-  std::printf("%-13s %10s %10s %14s %14s %8s\n", "particles", "wall_s", "steps", "ms_per_particle",
-              "steps_per_part", "ratio");
+  std::printf("%-13s %10s %10s %14s %14s %8s %12s %14s %16s\n", "particles", "wall_s", "steps", "ms_per_particle",
+              "steps_per_part", "ratio", "peak_rss_MiB", "bullet_heap_MiB", "malloc_in_use_MiB");
   // Ratios are against the bin that starts at `bin` (particles 1000-2000 by default), or the
   // first bin when the run is shorter.
   double reference_ms = 0;
@@ -103,8 +109,9 @@ int main(int argc, char** argv) {
     const int n = b.last - b.first;
     if (n <= 0) continue;
     const double ms = 1e3 * b.wall_s / n;
-    std::printf("%6d-%-6d %10.2f %10lld %14.2f %14.1f %8.2f\n", b.first, b.last, b.wall_s,
-                static_cast<long long>(b.steps), ms, double(b.steps) / n, ms / reference_ms);
+    std::printf("%6d-%-6d %10.2f %10lld %14.2f %14.1f %8.2f %12.1f %14.1f %16.1f\n", b.first, b.last, b.wall_s,
+                static_cast<long long>(b.steps), ms, double(b.steps) / n, ms / reference_ms, b.peak_rss_kib / 1024.0,
+                b.bullet_live_mib, b.malloc_in_use_mib);
   }
   if (!dump_path.empty()) {
     std::ofstream out(dump_path, std::ios::binary);
