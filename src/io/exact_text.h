@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace packsim {
 
@@ -25,9 +26,11 @@ class ExactWriter {
   std::ostringstream out_;
 };
 
+// Reads in place: the text must outlive the reader (a checkpoint of 15 000 bodies is ~15 MB,
+// and a copy per reader showed in the run's peak memory).
 class ExactReader {
  public:
-  explicit ExactReader(const std::string& text) : in_(text) {}
+  explicit ExactReader(std::string_view text) : text_(text) {}
   double real();
   std::int64_t integer();
   std::string word();
@@ -35,7 +38,8 @@ class ExactReader {
   void expect(const std::string& expected);
 
  private:
-  std::istringstream in_;
+  std::string_view text_;
+  size_t at_ = 0;
 };
 
 // Definitions.
@@ -64,9 +68,12 @@ inline ExactWriter& ExactWriter::newline() {
 }
 
 inline std::string ExactReader::word() {
-  std::string w;
-  if (!(in_ >> w)) throw std::runtime_error("checkpoint ends early");
-  return w;
+  auto blank = [](char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r'; };
+  while (at_ < text_.size() && blank(text_[at_])) ++at_;
+  if (at_ == text_.size()) throw std::runtime_error("checkpoint ends early");
+  const size_t start = at_;
+  while (at_ < text_.size() && !blank(text_[at_])) ++at_;
+  return std::string(text_.substr(start, at_ - start));
 }
 
 inline double ExactReader::real() {

@@ -165,19 +165,25 @@ std::string join_sections(const std::vector<std::pair<std::string, std::string>>
   return out;
 }
 
+// Sections are read in place (no stream over a copy of the text): at 15 000 bodies the text
+// is ~15 MB, and each copy showed in the run's peak memory.
 std::map<std::string, std::string> split_sections(const std::string& text) {
   std::map<std::string, std::string> sections;
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line) || line != "packsim-state 1") throw std::runtime_error("checkpoint: not a packsim state");
-  std::string tag, name;
-  size_t bytes = 0;
-  while (in >> tag >> name >> bytes) {
-    if (tag != "section") throw std::runtime_error("checkpoint: expected 'section', found '" + tag + "'");
-    in.get();  // the newline after the header
-    std::string body(bytes, '\0');
-    if (!in.read(body.data(), std::streamsize(bytes))) throw std::runtime_error("checkpoint: section '" + name + "' is cut short");
-    sections[name] = std::move(body);
+  const std::string magic = "packsim-state 1\n";
+  if (text.compare(0, magic.size(), magic) != 0) throw std::runtime_error("checkpoint: not a packsim state");
+  size_t at = magic.size();
+  while (at < text.size()) {
+    const size_t eol = text.find('\n', at);
+    if (eol == std::string::npos) throw std::runtime_error("checkpoint: a section header is cut short");
+    std::istringstream header(text.substr(at, eol - at));
+    std::string tag, name;
+    size_t bytes = 0;
+    if (!(header >> tag >> name >> bytes) || tag != "section") {
+      throw std::runtime_error("checkpoint: expected 'section NAME BYTES', found '" + text.substr(at, eol - at) + "'");
+    }
+    if (eol + 1 + bytes > text.size()) throw std::runtime_error("checkpoint: section '" + name + "' is cut short");
+    sections[name] = text.substr(eol + 1, bytes);
+    at = eol + 1 + bytes + 1;  // the body, then its newline
   }
   for (const char* needed : {"loop", "feeder", "freezer", "world"}) {
     if (!sections.count(needed)) throw std::runtime_error(std::string("checkpoint: no '") + needed + "' section");
@@ -313,16 +319,19 @@ class Loop {
   // The run goes on from its own saved state, exactly as a run resumed from the file would.
   void checkpoint_pass() {
     s_.checkpoint_batches = s_.batches;
-    const std::string state = join_sections({{"loop", s_.save()},
-                                             {"feeder", feeder_.save_state()},
-                                             {"freezer", freezer_.save_state()},
-                                             {"world", world_.save_state()}});
-    restore(state);
-    observer_.on_checkpoint(state);
+    std::string state = join_sections({{"loop", s_.save()},
+                                       {"feeder", feeder_.save_state()},
+                                       {"freezer", freezer_.save_state()},
+                                       {"world", world_.save_state()}});
+    observer_.on_checkpoint(state);  // written (when due) before the text is let go
+    const std::map<std::string, std::string> sections = split_sections(state);
+    std::string().swap(state);  // one copy of a 15 MB text at a time
+    restore(sections);
   }
 
-  void restore(const std::string& state) {
-    const std::map<std::string, std::string> sections = split_sections(state);
+  void restore(const std::string& state) { restore(split_sections(state)); }
+
+  void restore(const std::map<std::string, std::string>& sections) {
     s_.load(sections.at("loop"));
     feeder_.restore_state(sections.at("feeder"));
     world_.restore_state(sections.at("world"));

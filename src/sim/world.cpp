@@ -75,6 +75,7 @@ struct World::Impl {
   }
 
   void make_engine() {
+    engine.reset();  // the old engine's pools go before the new one's are allocated
     engine = std::make_unique<Engine>(counters);
     world = &engine->world;
     world->setGravity(btVector3(0, 0, btScalar(-settings.gravity_m_per_s2 / L)));
