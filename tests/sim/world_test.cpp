@@ -95,11 +95,23 @@ TEST(Incline, SphereRollsWithFiveSeventhsOfGSinTheta) {
   EXPECT_NEAR(w.state(b).angular_velocity_rad_per_s.norm() * kD / 2, v, 0.01 * v);
 }
 
-TEST(Incline, CubeSlidesWithFriction) {
+// A rounded cube sliding face down 0.3 s on a 30 degree incline with mu 0.3 (identical wall
+// and cube friction mix to mu itself), under the given friction model.
+struct SlidingCube {
+  double travelled_m;          // down the slope
+  double coulomb_m;            // 1/2 g (sin - mu cos) t^2
+  double pyramid_m;            // the same with sqrt(2) mu: a friction pyramid's diagonal
+  Eigen::Quaterniond orientation;
+  Eigen::Vector3d slope_normal;
+};
+
+SlidingCube slide_cube(FrictionModel friction) {
   const double theta = 30.0 * kPi / 180, mu = 0.3, t_s = 0.3, edge = 0.01;
-  World w(test_settings(1e-3, edge));
+  WorldSettings settings = test_settings(1e-3, edge);
+  settings.friction = friction;
+  World w(settings);
   ContactMaterial m;
-  m.friction = mu;  // identical wall and cube friction mix to mu itself
+  m.friction = mu;
   m.rolling_friction = 0.0;
   m.restitution = 0.0;
   w.add_wall_planes({incline(theta)}, m);
@@ -116,50 +128,29 @@ TEST(Incline, CubeSlidesWithFriction) {
   c.material = m;
   const BodyId b = w.add_body(c);
   run_for(w, t_s);
-  const double travelled = (w.state(b).position_m - c.position_m).dot(down);
-  const double expected = 0.5 * kG * (std::sin(theta) - mu * std::cos(theta)) * t_s * t_s;
-  EXPECT_NEAR(travelled, expected, 0.02 * expected);  // 2 %: four contact points, one friction pyramid each
+  const double g_t2 = 0.5 * kG * t_s * t_s;
+  return {(w.state(b).position_m - c.position_m).dot(down), g_t2 * (std::sin(theta) - mu * std::cos(theta)),
+          g_t2 * (std::sin(theta) - std::sqrt(2.0) * mu * std::cos(theta)), w.state(b).orientation, normal};
+}
+
+TEST(Incline, CubeSlidesWithFriction) {
+  const SlidingCube c = slide_cube(FrictionModel::Sliding);
+  EXPECT_NEAR(c.travelled_m, c.coulomb_m, 0.02 * c.coulomb_m);  // 2 %: four contact points, one friction pyramid each
   // It slides face down, it does not tip: the cube's bottom face normal stays on the slope
-  // normal within 1 degree. (It does yaw about that normal, ~8 degrees in 0.3 s: Bullet's
-  // one velocity-aligned friction direction per contact point gives the four corner
-  // contacts a net torque about the normal. A known artefact, recorded for the accuracy study.)
-  const Eigen::Vector3d bottom_axis = w.state(b).orientation * Eigen::Vector3d(0, 0, 1);
-  EXPECT_GT(bottom_axis.dot(normal), std::cos(1.0 * kPi / 180));
+  // normal within 1 degree. (It does yaw about that normal, ~8 degrees in 0.3 s, with
+  // anchored friction too: docs/physics.md.)
+  const Eigen::Vector3d bottom_axis = c.orientation * Eigen::Vector3d(0, 0, 1);
+  EXPECT_GT(bottom_axis.dot(c.slope_normal), std::cos(1.0 * kPi / 180));
 }
 
 // Anchored friction (two fixed rows per contact point, friction_model.h) clamps each row at
 // mu N, so a cube sliding at an angle to its rows feels between mu N and sqrt(2) mu N.
 TEST(Incline, CubeSlidesWithAnchoredFrictionWithinItsFrictionPyramid) {
-  const double theta = 30.0 * kPi / 180, mu = 0.3, t_s = 0.3, edge = 0.01;
-  WorldSettings settings = test_settings(1e-3, edge);
-  settings.friction = FrictionModel::Anchored;
-  World w(settings);
-  ContactMaterial m;
-  m.friction = mu;
-  m.rolling_friction = 0.0;
-  m.restitution = 0.0;
-  w.add_wall_planes({incline(theta)}, m);
-  const Eigen::Vector3d normal = incline(theta).normal;
-  const Eigen::Vector3d down(-std::cos(theta), 0, -std::sin(theta));
-  BodySpec c;
-  c.shape = BodyShape::Box;
-  c.half_extents_m = Eigen::Vector3d::Constant(edge / 2);
-  c.rounding_m = 0.02 * edge;
-  c.mass_kg = 2500 * std::pow(edge, 3);
-  c.position_m = normal * (edge / 2);
-  c.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
-  c.material = m;
-  const BodyId b = w.add_body(c);
-  run_for(w, t_s);
-  const double travelled = (w.state(b).position_m - c.position_m).dot(down);
-  const double coulomb = 0.5 * kG * (std::sin(theta) - mu * std::cos(theta)) * t_s * t_s;
-  const double pyramid = 0.5 * kG * (std::sin(theta) - std::sqrt(2.0) * mu * std::cos(theta)) * t_s * t_s;
-  const Eigen::Vector3d side = w.state(b).orientation * Eigen::Vector3d(1, 0, 0);
-  std::printf("anchored: travelled %.3f of the Coulomb distance (pyramid bound %.3f), yaw %.2f deg\n",
-              travelled / coulomb, pyramid / coulomb,
-              std::acos(std::min(1.0, side.dot(Eigen::Vector3d(std::cos(theta), 0, std::sin(theta))))) * 180 / kPi);
-  EXPECT_LE(travelled, 1.02 * coulomb);
-  EXPECT_GE(travelled, 0.98 * pyramid);
+  const SlidingCube c = slide_cube(FrictionModel::Anchored);
+  std::printf("anchored: travelled %.3f of the Coulomb distance (pyramid bound %.3f)\n", c.travelled_m / c.coulomb_m,
+              c.pyramid_m / c.coulomb_m);
+  EXPECT_LE(c.travelled_m, 1.02 * c.coulomb_m);
+  EXPECT_GE(c.travelled_m, 0.98 * c.pyramid_m);
 }
 
 // Impacts slower than solver.restitution_threshold are inelastic; faster ones rebound.
