@@ -20,10 +20,12 @@ class ExactWriter {
   ExactWriter& integer(std::int64_t v);
   ExactWriter& word(const std::string& w);  // no spaces
   ExactWriter& newline();
-  std::string str() const { return out_.str(); }
+  // The text, moved out (call once, at the end): a checkpoint's world section is ~15 MB at
+  // 15 000 bodies, and a copy of it showed in the run's peak memory.
+  std::string str() { return std::move(out_); }
 
  private:
-  std::ostringstream out_;
+  std::string out_;
 };
 
 // Reads in place: the text must outlive the reader (a checkpoint of 15 000 bodies is ~15 MB,
@@ -48,22 +50,24 @@ class ExactReader {
 inline ExactWriter& ExactWriter::real(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%a ", v);
-  out_ << buf;
+  out_ += buf;
   return *this;
 }
 
 inline ExactWriter& ExactWriter::integer(std::int64_t v) {
-  out_ << v << ' ';
+  out_ += std::to_string(v);
+  out_ += ' ';
   return *this;
 }
 
 inline ExactWriter& ExactWriter::word(const std::string& w) {
-  out_ << w << ' ';
+  out_ += w;
+  out_ += ' ';
   return *this;
 }
 
 inline ExactWriter& ExactWriter::newline() {
-  out_ << '\n';
+  out_ += '\n';
   return *this;
 }
 

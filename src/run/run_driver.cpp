@@ -319,13 +319,19 @@ class Loop {
   // The run goes on from its own saved state, exactly as a run resumed from the file would.
   void checkpoint_pass() {
     s_.checkpoint_batches = s_.batches;
-    std::string state = join_sections({{"loop", s_.save()},
-                                       {"feeder", feeder_.save_state()},
-                                       {"freezer", freezer_.save_state()},
-                                       {"world", world_.save_state()}});
-    observer_.on_checkpoint(state);  // written (when due) before the text is let go
-    const std::map<std::string, std::string> sections = split_sections(state);
-    std::string().swap(state);  // one copy of a 15 MB text at a time
+    // The sections are restored from as they are; the joined text is made only if the
+    // observer keeps it (a checkpoint file is due): one copy of the state at a time.
+    std::map<std::string, std::string> sections;
+    sections["loop"] = s_.save();
+    sections["feeder"] = feeder_.save_state();
+    sections["freezer"] = freezer_.save_state();
+    sections["world"] = world_.save_state();
+    observer_.on_checkpoint([&sections] {
+      return join_sections({{"loop", sections.at("loop")},
+                            {"feeder", sections.at("feeder")},
+                            {"freezer", sections.at("freezer")},
+                            {"world", sections.at("world")}});
+    });
     restore(sections);
   }
 

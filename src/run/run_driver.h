@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,10 @@ class RunObserver {
   // Every output.alignment_every batches of dice, just before the next batch is fed: the
   // packing the batch will land on (run/alignment_tracker.h).
   virtual void on_batch(const Snapshot&) {}
-  // At every checkpoint pass (output.checkpoint_every batches): the complete state of the
-  // run as text, from which run_simulation(..., resume_state) continues exactly.
-  virtual void on_checkpoint(const std::string& state) {}
+  // At every checkpoint pass (output.checkpoint_every batches). `state()` makes the complete
+  // state of the run as text, from which run_simulation(..., resume_state) continues exactly;
+  // it is made only when called (it is ~1 KB per body), so call it only to keep it.
+  virtual void on_checkpoint(const std::function<std::string()>& state) {}
   // A resumed run starts at simulated time `t_s`; `render_frames` on_render_frame calls were
   // made before the checkpoint.
   virtual void on_resume(int render_frames, double t_s) {}

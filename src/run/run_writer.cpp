@@ -55,7 +55,7 @@ double RunWriter::wall_seconds() const {
   return prior_wall_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void RunWriter::on_checkpoint(const std::string& state) {
+void RunWriter::on_checkpoint(const std::function<std::string()>& state) {
   const double wall = wall_seconds();
   if (wall - last_checkpoint_wall_s_ < spec_.output.checkpoint_interval_s) return;
   timeseries_.flush();
@@ -66,7 +66,7 @@ void RunWriter::on_checkpoint(const std::string& state) {
   c.timeseries_bytes = timeseries_bytes_;
   c.trajectory_bytes = trajectory_bytes_;
   c.wall_seconds = wall;
-  c.state = state;
+  c.state = state();
   write_checkpoint(dir_, c);
   last_checkpoint_wall_s_ = wall;
 }

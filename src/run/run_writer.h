@@ -30,7 +30,7 @@ class RunWriter : public RunObserver {
   void on_sample(const TimeseriesRow& row) override;
   void on_frame(const Snapshot& snapshot) override;
   // Writes checkpoint.txt when output.checkpoint_interval of wall time has passed.
-  void on_checkpoint(const std::string& state) override;
+  void on_checkpoint(const std::function<std::string()>& state) override;
   // Wall time of the run so far, including the sessions before a resume.
   double wall_seconds() const;
   // packing.dump (final frame with the analysis labels as extra columns), the analysis
@@ -58,7 +58,7 @@ class ObserverList : public RunObserver {
   void on_frame(const Snapshot& s) override { for (auto* o : observers_) o->on_frame(s); }
   void on_render_frame(const Snapshot& s) override { for (auto* o : observers_) o->on_render_frame(s); }
   void on_progress(const RunProgress& p) override { for (auto* o : observers_) o->on_progress(p); }
-  void on_checkpoint(const std::string& s) override { for (auto* o : observers_) o->on_checkpoint(s); }
+  void on_checkpoint(const std::function<std::string()>& s) override { for (auto* o : observers_) o->on_checkpoint(s); }
   void on_batch(const Snapshot& s) override { for (auto* o : observers_) o->on_batch(s); }
   void on_resume(int frames, double t_s) override { for (auto* o : observers_) o->on_resume(frames, t_s); }
 
