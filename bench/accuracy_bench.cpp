@@ -233,13 +233,13 @@ CrystalOutcome crystal(const Knobs& k) {
   return c;
 }
 
-}  // namespace
-
 std::string shortest(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", x);
   return buf;
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Errors on reference problems with known answers, and their cost, for each solver setting "

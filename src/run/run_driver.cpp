@@ -159,7 +159,7 @@ struct LoopState {
 };
 
 // A checkpoint is named sections of text, each "section NAME BYTES" and then the bytes.
-std::string join_sections(const std::vector<std::pair<std::string, std::string>>& sections) {
+std::string join_sections(const std::map<std::string, std::string>& sections) {
   std::string out = "packsim-state 1\n";
   for (const auto& [name, text] : sections) out += "section " + name + " " + std::to_string(text.size()) + "\n" + text + "\n";
   return out;
@@ -326,12 +326,7 @@ class Loop {
     sections["feeder"] = feeder_.save_state();
     sections["freezer"] = freezer_.save_state();
     sections["world"] = world_.save_state();
-    observer_.on_checkpoint([&sections] {
-      return join_sections({{"loop", sections.at("loop")},
-                            {"feeder", sections.at("feeder")},
-                            {"freezer", sections.at("freezer")},
-                            {"world", sections.at("world")}});
-    });
+    observer_.on_checkpoint([&sections] { return join_sections(sections); });
     restore(sections);
   }
 

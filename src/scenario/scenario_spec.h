@@ -4,7 +4,6 @@
 // Every field and its scenario key, unit and default is documented in scenarios/README.md.
 #pragma once
 
-#include "sim/friction_model.h"
 #include <array>
 #include <cstdint>
 #include <map>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "scenario/source_loc.h"
+#include "sim/friction_model.h"
 
 namespace packsim {
 
