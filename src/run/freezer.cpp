@@ -4,12 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/support_margin.h"
 #include "io/exact_text.h"
 
 namespace packsim {
 
 namespace {
 constexpr double kMoving = std::numeric_limits<double>::quiet_NaN();
+// A wall whose inward normal is within 1 degree of vertical is a floor.
+constexpr double kFloorNormalZ = 0.99985;
 }
 
 Freezer::Freezer(const FreezeSettings& settings)
@@ -137,7 +140,61 @@ void Freezer::retire_far_from_dynamic(World& world) {
   }
 }
 
+// The touches are found from positions, not from Bullet's contact manifolds: Bullet does not
+// update the manifolds of a sleeping body, and one that fell asleep before a neighbour was
+// recalled has no manifold with it at all.
+std::vector<Eigen::Vector3d> Freezer::touch_points_m(const World& world, int id) const {
+  const Eigen::Vector3d p = world.position_m(id);
+  const double r = world.spec(id).radius_m;
+  std::vector<Eigen::Vector3d> touches;
+  auto touch_sphere = [&](int other) {
+    if (other == id || world.spec(other).shape != BodyShape::Sphere) return;
+    const Eigen::Vector3d q = world.position_m(other);
+    const double reach = r + world.spec(other).radius_m + settings_.touch_gap_m;
+    const double dist2 = (q - p).squaredNorm();
+    if (dist2 < reach * reach && dist2 > 0) touches.push_back(p + (q - p) * (r / std::sqrt(dist2)));
+  };
+  const double query_m = settings_.contact_reach_m + settings_.touch_gap_m;
+  frozen_.for_each_near(p, query_m, touch_sphere);
+  dynamic_.for_each_near(p, query_m, touch_sphere);
+  for (const Plane& wall : settings_.wall_planes) {
+    if (wall.distance_m(p) < r + settings_.touch_gap_m) touches.push_back(p - wall.normal * r);
+  }
+  return touches;
+}
+
+// A sphere on a horizontal wall touches it right below its centre: a hull of one point, but
+// not a saddle. Moved sideways it still rests there (neutral, not unstable).
+bool Freezer::rests_on_a_floor(const World& world, int id) const {
+  const Eigen::Vector3d p = world.position_m(id);
+  const double r = world.spec(id).radius_m;
+  for (const Plane& wall : settings_.wall_planes) {
+    if (wall.normal.z() > kFloorNormalZ && wall.distance_m(p) < r + settings_.touch_gap_m) return true;
+  }
+  return false;
+}
+
+void Freezer::hold_balanced_spheres(const World& world) {
+  dynamic_.clear();
+  for (BodyId id : world.dynamic_bodies()) dynamic_.insert(id, world.position_m(id));
+  std::vector<int> resting;
+  resting.reserve(settled_.size());
+  for (int id : settled_) {
+    const bool balanced = world.spec(id).shape == BodyShape::Sphere && !rests_on_a_floor(world, id) &&
+                          horizontal_support_margin_m(world.position_m(id), touch_points_m(world, id),
+                                                      settings_.above_tolerance_m) < *settings_.min_support_margin_m;
+    if (balanced) {
+      unsettled_ids_.push_back(id);
+      ++balanced_holds_;
+    } else {
+      resting.push_back(id);
+    }
+  }
+  settled_.swap(resting);
+}
+
 void Freezer::freeze_far_from_unsettled(World& world) {
+  if (settings_.min_support_margin_m) hold_balanced_spheres(world);
   const double r2 = settings_.freeze_distance_m * settings_.freeze_distance_m;
   unsettled_.clear();
   for (int u : unsettled_ids_) unsettled_.insert(u, world.position_m(u));
@@ -172,7 +229,8 @@ void Freezer::update(World& world, double t_s, bool force) {
 
 std::string Freezer::save_state() const {
   ExactWriter out;
-  out.word("freezer").real(next_freeze_s_).integer(freezes_).integer(thaws_).integer(std::int64_t(still_since_s_.size()));
+  out.word("freezer").real(next_freeze_s_).integer(freezes_).integer(thaws_).integer(balanced_holds_);
+  out.integer(std::int64_t(still_since_s_.size()));
   for (double t : still_since_s_) out.real(t);
   out.newline();
   return out.str();
@@ -184,6 +242,7 @@ void Freezer::restore_state(const std::string& state, const World& world) {
   next_freeze_s_ = in.real();
   freezes_ = in.integer();
   thaws_ = in.integer();
+  balanced_holds_ = in.integer();
   still_since_s_.assign(size_t(in.integer()), kMoving);
   for (double& t : still_since_s_) t = in.real();
   frozen_.clear();

@@ -4,7 +4,9 @@
 // frozen (World::freeze: a static collider that joins no island); a frozen body with a
 // moving body (faster than `moving_speed`) within `thaw_distance` is thawed before the next
 // step. A thawed body starts at rest, so it thaws its own neighbours only once it is set
-// moving: no cascade through a resting pile.
+// moving: no cascade through a resting pile. A settled sphere that is only balanced (on a
+// saddle, or held by friction: geometry/support_margin.h) is not frozen where it stands,
+// since nothing could then push it into the pocket beside it (docs/physics.md).
 //
 // Why per body and not per Bullet island: Bullet sleeps an island only when all of it is
 // still, and one rolling sphere keeps every body it ever thawed awake with it. Freezing the
@@ -17,9 +19,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "geometry/plane.h"
 #include "run/spatial_hash.h"
 #include "sim/world.h"
 
@@ -39,6 +43,13 @@ struct FreezeSettings {
   double contact_reach_m = 0.0055;
   // A dynamic body looks for frozen bodies to recall again once it has moved this far.
   double recall_slack_m = 0.00125;
+  // Spheres only: a settled sphere whose centre lies less than this inside the hull of its
+  // supports (geometry/support_margin.h) is balanced, not resting: it is kept dynamic, and
+  // counts as unsettled for its neighbours. Unset: no such check.
+  std::optional<double> min_support_margin_m;
+  double touch_gap_m = 0.0001;          // surfaces closer than this touch
+  double above_tolerance_m = 0.000025;  // touches this far above a centre still support it
+  std::vector<Plane> wall_planes;       // the walls a sphere may rest on (convex containers)
 };
 
 class Freezer {
@@ -53,11 +64,16 @@ class Freezer {
   void restore_state(const std::string& state, const World& world);
   std::int64_t freezes() const { return freezes_; }
   std::int64_t thaws() const { return thaws_; }
+  // Freeze passes at which a settled sphere was kept dynamic because it was balanced.
+  std::int64_t balanced_holds() const { return balanced_holds_; }
 
  private:
   void track_settling(const World& world, double t_s);
   void thaw_near_moving(World& world);
   void recall_near_dynamic(World& world);
+  std::vector<Eigen::Vector3d> touch_points_m(const World& world, int id) const;
+  bool rests_on_a_floor(const World& world, int id) const;
+  void hold_balanced_spheres(const World& world);
   void freeze_far_from_unsettled(World& world);
   void retire_far_from_dynamic(World& world);
   void add_collider(int id);
@@ -75,7 +91,7 @@ class Freezer {
   std::vector<int> colliders_;      // frozen bodies in Bullet's world, in a deterministic order
   std::vector<int> collider_slot_;  // per body id: index in colliders_, or -1
   std::vector<int> settled_, unsettled_ids_, moving_;  // scratch, filled by track_settling
-  std::int64_t freezes_ = 0, thaws_ = 0;
+  std::int64_t freezes_ = 0, thaws_ = 0, balanced_holds_ = 0;
 };
 
 }  // namespace packsim

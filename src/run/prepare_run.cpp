@@ -31,6 +31,7 @@ void resolve_defaults(ScenarioSpec& s, const Container& c) {
   s.stop.rest_speed_m_per_s = rest_speed_m_per_s(s);
   s.solver.freeze_distance_m = freeze_distance_m(s);
   s.solver.thaw_distance_m = thaw_distance_m(s);
+  s.solver.freeze_margin_m = freeze_margin_m(s);
   s.solver.restitution_threshold_m_per_s = restitution_threshold_m_per_s(s);
   // A frozen body cannot ride a moving wall: a vibrated scene does not freeze. (Its bodies
   // sleep only once the shaking is over: run/run_driver.cpp.)

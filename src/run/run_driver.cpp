@@ -95,7 +95,7 @@ ContactMaterial wall_material(const ContainerSpec& c) {
   return m;
 }
 
-FreezeSettings freeze_settings(const ScenarioSpec& spec) {
+FreezeSettings freeze_settings(const ScenarioSpec& spec, const Container& container) {
   FreezeSettings f;
   f.freeze_distance_m = spec.solver.freeze_distance_m.value();
   f.thaw_distance_m = spec.solver.thaw_distance_m.value();
@@ -112,6 +112,16 @@ FreezeSettings freeze_settings(const ScenarioSpec& spec) {
   const double size_m = particle_size_m(spec.particles);
   f.contact_reach_m = 2.0 * bounding_radius_m(spec.particles) + 0.1 * size_m;
   f.recall_slack_m = 0.25 * size_m;
+  // The balance check needs every wall a sphere may rest on: plane walls only (a mesh
+  // container's spheres are not checked).
+  if (*spec.solver.freeze_margin_m >= 0 && container.is_convex()) {
+    f.min_support_margin_m = spec.solver.freeze_margin_m;
+    f.wall_planes = container.wall_planes();
+  }
+  // Surfaces within 2 % of a size touch (a resting contact overlaps by about 0.1 %); a touch
+  // up to 1 % of a size above the centre still counts as a support.
+  f.touch_gap_m = 0.02 * size_m;
+  f.above_tolerance_m = 0.01 * size_m;
   return f;
 }
 
@@ -200,7 +210,7 @@ class Loop {
         interrupt_(interrupt),
         world_(world_settings(run.spec)),
         feeder_(run.spec, run.container),
-        freezer_(freeze_settings(run.spec)),
+        freezer_(freeze_settings(run.spec, run.container)),
         wall_motion_(run.spec.vibration),
         dt_(run.spec.solver.timestep_s),
         size_m_(particle_size_m(run.spec.particles)) {
@@ -310,6 +320,7 @@ class Loop {
     r.solver = world_.solver_counters();
     r.freezes = freezer_.freezes();
     r.thaws = freezer_.thaws();
+    r.balanced_holds = freezer_.balanced_holds();
     return r;
   }
 

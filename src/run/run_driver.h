@@ -68,6 +68,8 @@ struct RunResult {
   std::vector<std::string> effects;
   SolverCounters solver;
   std::int64_t freezes = 0, thaws = 0;  // solver.freeze: bodies frozen and thawed
+  // solver.freeze_margin: freeze passes that kept a settled sphere dynamic (balanced)
+  std::int64_t balanced_holds = 0;
 };
 
 // WorldSettings for a prepared scenario: the length unit is the particle size and the

@@ -26,6 +26,9 @@ double rest_speed_m_per_s(const ScenarioSpec& s) {
 double freeze_distance_m(const ScenarioSpec& s) {
   return s.solver.freeze_distance_m.value_or(kDefaultFreezeDistanceSizes * particle_size_m(s.particles));
 }
+double freeze_margin_m(const ScenarioSpec& s) {
+  return s.solver.freeze_margin_m.value_or(kDefaultFreezeMarginSizes * particle_size_m(s.particles));
+}
 double thaw_distance_m(const ScenarioSpec& s) {
   return s.solver.thaw_distance_m.value_or(kDefaultThawDistanceSizes * particle_size_m(s.particles));
 }

@@ -87,6 +87,9 @@ struct SolverSpec {
   bool freeze = false;
   std::optional<double> freeze_distance_m;  // default: 3 particle sizes
   std::optional<double> thaw_distance_m;    // default: kDefaultThawDistanceSizes particle sizes
+  // A settled sphere freezes only if its centre lies at least this far inside the hull of its
+  // supports (geometry/support_margin.h); negative: no check. Default kDefaultFreezeMarginSizes.
+  std::optional<double> freeze_margin_m;
   double freeze_interval_s = 0.05;
   // Contact solver tuning (docs/accuracy.md): how friction rows are built, the fraction of a
   // penetration corrected per step (Bullet's contact ERP), the constraint force mixing of
@@ -173,6 +176,7 @@ double sleep_angular_rad_per_s(const ScenarioSpec& s);  // default: kDefaultSlee
 double rest_speed_m_per_s(const ScenarioSpec& s);      // default: 1 particle size per second
 double freeze_distance_m(const ScenarioSpec& s);       // default: 3 particle sizes
 double thaw_distance_m(const ScenarioSpec& s);         // default: kDefaultThawDistanceSizes
+double freeze_margin_m(const ScenarioSpec& s);         // default: kDefaultFreezeMarginSizes
 double restitution_threshold_m_per_s(const ScenarioSpec& s);  // default: kDefaultRestitutionThresholdSizesPerS
 
 // The defaults themselves, for the writer and the docs.
@@ -185,6 +189,7 @@ inline constexpr double kDefaultRestitutionThresholdSizesPerS = 0.2;
 // Freezing distances in particle sizes (docs/performance.md measures the choice).
 inline constexpr double kDefaultFreezeDistanceSizes = 3.0;
 inline constexpr double kDefaultThawDistanceSizes = 1.2;
+inline constexpr double kDefaultFreezeMarginSizes = 0.02;
 
 const char* to_string(ContainerKind k);
 const char* to_string(ParticleShape s);

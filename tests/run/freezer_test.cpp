@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "feeders/random_drop_feeder.h"
 #include "run/prepare_run.h"
 #include "run/run_driver.h"
@@ -64,6 +66,78 @@ TEST(Freezer, EveryBodyWithinReachOfADynamicOneIsInTheWorld) {
   for (BodyId id = 0; id < world.body_count(); ++id) {
     EXPECT_TRUE(run.container.contains(world.position_m(id), 0.0)) << "sphere " << id;
   }
+}
+
+
+// A box (floor at z = 0) with two spheres frozen on its floor, 1.2 d apart, and a third sphere
+// released at rest exactly above the middle of them: balanced on a saddle, where any push
+// would tip it into the gap between them. Returns the freezer after 1 s of steps.
+struct BalanceScene {
+  explicit BalanceScene(bool check_balance, bool on_saddle)
+      : run(prepare_run(read_scenario_text("[container]\nkind = \"box\"\nsize = [0.05, 0.05, 0.05]\n"
+                                           "[particles]\ncount = 3\ndiameter = 0.005\n[solver]\nfreeze = true\n",
+                                           "balance.toml"))),
+        world(world_settings(run.spec)),
+        freezer(settings(check_balance)) {
+    world.add_wall_planes(run.container.wall_planes(), ContactMaterial{});
+    const double d = 0.005, half_gap = 0.6 * d;
+    BodySpec sphere;
+    sphere.radius_m = d / 2;
+    sphere.mass_kg = 1.6e-4;
+    if (on_saddle) {
+      for (double x : {-half_gap, half_gap}) {
+        sphere.position_m = {x, 0, d / 2};
+        world.freeze(world.add_body(sphere));
+      }
+      sphere.position_m = {0, 0, d / 2 + std::sqrt(d * d - half_gap * half_gap)};
+    } else {
+      sphere.position_m = {0, 0, d / 2};
+    }
+    top = world.add_body(sphere);
+    double t = 0;
+    for (int step = 0; step < 1000; ++step) {
+      world.step();
+      t += run.spec.solver.timestep_s;
+      freezer.update(world, t);
+    }
+  }
+  FreezeSettings settings(bool check_balance) const {
+    FreezeSettings s;
+    const double d = 0.005;
+    s.contact_reach_m = 1.1 * d;
+    s.recall_slack_m = 0.25 * d;
+    s.touch_gap_m = 0.02 * d;
+    s.above_tolerance_m = 0.01 * d;
+    if (check_balance) {
+      s.min_support_margin_m = 0.02 * d;
+      s.wall_planes = run.container.wall_planes();
+    }
+    return s;
+  }
+  PreparedRun run;
+  World world;
+  Freezer freezer;
+  BodyId top = -1;
+};
+
+TEST(Freezer, ASphereBalancedOnASaddleStaysDynamicWhenBalanceIsChecked) {
+  BalanceScene unchecked(false, true);
+  // The symmetric release keeps it on the saddle in Bullet: it settles and freezes there.
+  EXPECT_NEAR(unchecked.world.position_m(unchecked.top).x(), 0.0, 1e-6);
+  EXPECT_TRUE(unchecked.world.is_frozen(unchecked.top));
+  EXPECT_EQ(unchecked.freezer.balanced_holds(), 0);
+
+  BalanceScene checked(true, true);
+  // Its two supports are on the line through its centre: margin 0 < 0.02 d.
+  EXPECT_FALSE(checked.world.is_frozen(checked.top));
+  EXPECT_GT(checked.freezer.balanced_holds(), 0);
+}
+
+TEST(Freezer, ASphereOnTheFloorFreezesWhenBalanceIsChecked) {
+  // One touch right below the centre is a degenerate hull, but a floor is not a saddle.
+  BalanceScene checked(true, false);
+  EXPECT_TRUE(checked.world.is_frozen(checked.top));
+  EXPECT_EQ(checked.freezer.balanced_holds(), 0);
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ void expect_same_spec(const ScenarioSpec& a, const ScenarioSpec& b) {
   EXPECT_EQ(a.solver.freeze, b.solver.freeze);
   EXPECT_EQ(a.solver.freeze_distance_m, b.solver.freeze_distance_m);
   EXPECT_EQ(a.solver.thaw_distance_m, b.solver.thaw_distance_m);
+  EXPECT_EQ(a.solver.freeze_margin_m, b.solver.freeze_margin_m);
   EXPECT_EQ(a.solver.freeze_interval_s, b.solver.freeze_interval_s);
   EXPECT_EQ(a.solver.ccd, b.solver.ccd);
   EXPECT_EQ(a.stop.when, b.stop.when);
@@ -82,6 +83,7 @@ ScenarioSpec resolved(ScenarioSpec s) {
   s.stop.rest_speed_m_per_s = rest_speed_m_per_s(s);
   s.solver.freeze_distance_m = freeze_distance_m(s);
   s.solver.thaw_distance_m = thaw_distance_m(s);
+  s.solver.freeze_margin_m = freeze_margin_m(s);
   return s;
 }
 
