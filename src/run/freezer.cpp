@@ -142,7 +142,8 @@ void Freezer::retire_far_from_dynamic(World& world) {
 
 // The touches are found from positions, not from Bullet's contact manifolds: Bullet does not
 // update the manifolds of a sleeping body, and one that fell asleep before a neighbour was
-// recalled has no manifold with it at all.
+// recalled has no manifold with it at all. A sphere neighbour supports only from below: one
+// level with the centre pushes it down as soon as it sinks (a flat wall does not).
 std::vector<Eigen::Vector3d> Freezer::touch_points_m(const World& world, int id) const {
   const Eigen::Vector3d p = world.position_m(id);
   const double r = world.spec(id).radius_m;
@@ -152,7 +153,9 @@ std::vector<Eigen::Vector3d> Freezer::touch_points_m(const World& world, int id)
     const Eigen::Vector3d q = world.position_m(other);
     const double reach = r + world.spec(other).radius_m + settings_.touch_gap_m;
     const double dist2 = (q - p).squaredNorm();
-    if (dist2 < reach * reach && dist2 > 0) touches.push_back(p + (q - p) * (r / std::sqrt(dist2)));
+    if (!(dist2 < reach * reach && dist2 > 0)) return;
+    const Eigen::Vector3d touch = p + (q - p) * (r / std::sqrt(dist2));
+    if (touch.z() <= p.z() - settings_.sphere_support_depth_m) touches.push_back(touch);
   };
   const double query_m = settings_.contact_reach_m + settings_.touch_gap_m;
   frozen_.for_each_near(p, query_m, touch_sphere);
@@ -174,13 +177,16 @@ bool Freezer::rests_on_a_floor(const World& world, int id) const {
   return false;
 }
 
-void Freezer::hold_balanced_spheres(const World& world) {
+void Freezer::hold_balanced_spheres(const World& world, double t_s) {
   dynamic_.clear();
   for (BodyId id : world.dynamic_bodies()) dynamic_.insert(id, world.position_m(id));
   std::vector<int> resting;
   resting.reserve(settled_.size());
+  // still_since_s_ is when the body last became still; it settled settle_time later.
+  const double hold_until_still_s = settings_.settle_time_s + settings_.balance_hold_s;
   for (int id : settled_) {
-    const bool balanced = world.spec(id).shape == BodyShape::Sphere && !rests_on_a_floor(world, id) &&
+    const bool held_long_enough = t_s - still_since_s_[size_t(id)] >= hold_until_still_s;
+    const bool balanced = world.spec(id).shape == BodyShape::Sphere && !held_long_enough && !rests_on_a_floor(world, id) &&
                           horizontal_support_margin_m(world.position_m(id), touch_points_m(world, id),
                                                       settings_.above_tolerance_m) < *settings_.min_support_margin_m;
     if (balanced) {
@@ -193,8 +199,8 @@ void Freezer::hold_balanced_spheres(const World& world) {
   settled_.swap(resting);
 }
 
-void Freezer::freeze_far_from_unsettled(World& world) {
-  if (settings_.min_support_margin_m) hold_balanced_spheres(world);
+void Freezer::freeze_far_from_unsettled(World& world, double t_s) {
+  if (settings_.min_support_margin_m) hold_balanced_spheres(world, t_s);
   const double r2 = settings_.freeze_distance_m * settings_.freeze_distance_m;
   unsettled_.clear();
   for (int u : unsettled_ids_) unsettled_.insert(u, world.position_m(u));
@@ -221,7 +227,7 @@ void Freezer::update(World& world, double t_s, bool force) {
   recall_near_dynamic(world);
   if (force || t_s >= next_freeze_s_ - 5e-7) {
     // Bodies thawed just now are not in settled_: they are candidates once they settle again.
-    freeze_far_from_unsettled(world);
+    freeze_far_from_unsettled(world, t_s);
     retire_far_from_dynamic(world);
     next_freeze_s_ = t_s + settings_.interval_s;
   }

@@ -47,8 +47,12 @@ struct FreezeSettings {
   // supports (geometry/support_margin.h) is balanced, not resting: it is kept dynamic, and
   // counts as unsettled for its neighbours. Unset: no such check.
   std::optional<double> min_support_margin_m;
+  // A balanced sphere that stays still this long after it settled freezes after all: later
+  // impacts had their chance to tip it, and it is held (by friction, or a wedge) for good.
+  double balance_hold_s = 10.0;
   double touch_gap_m = 0.0001;          // surfaces closer than this touch
-  double above_tolerance_m = 0.000025;  // touches this far above a centre still support it
+  double above_tolerance_m = 0.000025;  // wall touches this far above a centre still support it
+  double sphere_support_depth_m = 0.00005;  // a sphere's touch supports only this far below
   std::vector<Plane> wall_planes;       // the walls a sphere may rest on (convex containers)
 };
 
@@ -73,8 +77,8 @@ class Freezer {
   void recall_near_dynamic(World& world);
   std::vector<Eigen::Vector3d> touch_points_m(const World& world, int id) const;
   bool rests_on_a_floor(const World& world, int id) const;
-  void hold_balanced_spheres(const World& world);
-  void freeze_far_from_unsettled(World& world);
+  void hold_balanced_spheres(const World& world, double t_s);
+  void freeze_far_from_unsettled(World& world, double t_s);
   void retire_far_from_dynamic(World& world);
   void add_collider(int id);
   static double retire_distance_m(const FreezeSettings& s);

@@ -118,10 +118,13 @@ FreezeSettings freeze_settings(const ScenarioSpec& spec, const Container& contai
     f.min_support_margin_m = spec.solver.freeze_margin_m;
     f.wall_planes = container.wall_planes();
   }
-  // Surfaces within 2 % of a size touch (a resting contact overlaps by about 0.1 %); a touch
-  // up to 1 % of a size above the centre still counts as a support.
+  f.balance_hold_s = spec.solver.balance_hold_s;
+  // Surfaces within 2 % of a size touch (a resting contact overlaps by about 0.1 %). A wall
+  // touch up to 1 % of a size above the centre still counts as a support (a vertical wall
+  // props a sphere at its equator); a sphere's touch must be 1 % of a size below it.
   f.touch_gap_m = 0.02 * size_m;
   f.above_tolerance_m = 0.01 * size_m;
+  f.sphere_support_depth_m = 0.01 * size_m;
   return f;
 }
 

@@ -90,6 +90,7 @@ struct SolverSpec {
   // A settled sphere freezes only if its centre lies at least this far inside the hull of its
   // supports (geometry/support_margin.h); negative: no check. Default kDefaultFreezeMarginSizes.
   std::optional<double> freeze_margin_m;
+  double balance_hold_s = 10.0;  // a balanced sphere still this long freezes after all
   double freeze_interval_s = 0.05;
   // Contact solver tuning (docs/accuracy.md): how friction rows are built, the fraction of a
   // penetration corrected per step (Bullet's contact ERP), the constraint force mixing of

@@ -69,31 +69,54 @@ TEST(Freezer, EveryBodyWithinReachOfADynamicOneIsInTheWorld) {
 }
 
 
-// A box (floor at z = 0) with two spheres frozen on its floor, 1.2 d apart, and a third sphere
-// released at rest exactly above the middle of them: balanced on a saddle, where any push
-// would tip it into the gap between them. Returns the freezer after 1 s of steps.
+// A box (floor at z = 0), frozen spheres around a sphere released at rest, and the freezer
+// after 1 s of steps:
+//   Saddle: two spheres on the floor 1.2 d apart, the sphere exactly above their middle,
+//           where any push would tip it into the gap between them.
+//   Floor:  the sphere alone on the floor.
+//   Wedge:  one support below the sphere, 0.3 d off its axis, and two neighbours level with
+//           its centre on the other side: held, but only by those neighbours, which would
+//           push it down as soon as it sank.
+enum class Arrangement { Saddle, Floor, Wedge };
+
 struct BalanceScene {
-  explicit BalanceScene(bool check_balance, bool on_saddle)
+  BalanceScene(bool check_balance, Arrangement arrangement, double sphere_support_depth_d = 0.01,
+               double balance_hold_s = 10.0)
       : run(prepare_run(read_scenario_text("[container]\nkind = \"box\"\nsize = [0.05, 0.05, 0.05]\n"
                                            "[particles]\ncount = 3\ndiameter = 0.005\n[solver]\nfreeze = true\n",
                                            "balance.toml"))),
         world(world_settings(run.spec)),
-        freezer(settings(check_balance)) {
+        freezer(settings(check_balance, sphere_support_depth_d, balance_hold_s)) {
     world.add_wall_planes(run.container.wall_planes(), ContactMaterial{});
-    const double d = 0.005, half_gap = 0.6 * d;
+    const double d = 0.005;
     BodySpec sphere;
     sphere.radius_m = d / 2;
     sphere.mass_kg = 1.6e-4;
-    if (on_saddle) {
-      for (double x : {-half_gap, half_gap}) {
-        sphere.position_m = {x, 0, d / 2};
-        world.freeze(world.add_body(sphere));
+    auto add_frozen = [&](const Eigen::Vector3d& p) {
+      sphere.position_m = p;
+      world.freeze(world.add_body(sphere));
+    };
+    switch (arrangement) {
+      case Arrangement::Saddle: {
+        const double half_gap = 0.6 * d;
+        add_frozen({-half_gap, 0, d / 2});
+        add_frozen({half_gap, 0, d / 2});
+        sphere.position_m = {0, 0, d / 2 + std::sqrt(d * d - half_gap * half_gap)};
+        break;
       }
-      sphere.position_m = {0, 0, d / 2 + std::sqrt(d * d - half_gap * half_gap)};
-    } else {
-      sphere.position_m = {0, 0, d / 2};
+      case Arrangement::Floor: sphere.position_m = {0, 0, d / 2}; break;
+      case Arrangement::Wedge: {
+        const double z = 3 * d, off = 0.3 * d;
+        add_frozen({0, off, z - std::sqrt(d * d - off * off)});
+        for (double x : {-0.866 * d, 0.866 * d}) add_frozen({x, -0.5 * d, z});
+        sphere.position_m = {0, 0, z};
+        break;
+      }
     }
     top = world.add_body(sphere);
+    // The freezer finds its neighbours among the frozen bodies it knows: a restore files the
+    // world's frozen ones.
+    freezer.restore_state(freezer.save_state(), world);
     double t = 0;
     for (int step = 0; step < 1000; ++step) {
       world.step();
@@ -101,13 +124,15 @@ struct BalanceScene {
       freezer.update(world, t);
     }
   }
-  FreezeSettings settings(bool check_balance) const {
+  FreezeSettings settings(bool check_balance, double sphere_support_depth_d, double balance_hold_s) const {
     FreezeSettings s;
     const double d = 0.005;
     s.contact_reach_m = 1.1 * d;
     s.recall_slack_m = 0.25 * d;
     s.touch_gap_m = 0.02 * d;
     s.above_tolerance_m = 0.01 * d;
+    s.sphere_support_depth_m = sphere_support_depth_d * d;
+    s.balance_hold_s = balance_hold_s;
     if (check_balance) {
       s.min_support_margin_m = 0.02 * d;
       s.wall_planes = run.container.wall_planes();
@@ -121,13 +146,13 @@ struct BalanceScene {
 };
 
 TEST(Freezer, ASphereBalancedOnASaddleStaysDynamicWhenBalanceIsChecked) {
-  BalanceScene unchecked(false, true);
+  BalanceScene unchecked(false, Arrangement::Saddle);
   // The symmetric release keeps it on the saddle in Bullet: it settles and freezes there.
   EXPECT_NEAR(unchecked.world.position_m(unchecked.top).x(), 0.0, 1e-6);
   EXPECT_TRUE(unchecked.world.is_frozen(unchecked.top));
   EXPECT_EQ(unchecked.freezer.balanced_holds(), 0);
 
-  BalanceScene checked(true, true);
+  BalanceScene checked(true, Arrangement::Saddle);
   // Its two supports are on the line through its centre: margin 0 < 0.02 d.
   EXPECT_FALSE(checked.world.is_frozen(checked.top));
   EXPECT_GT(checked.freezer.balanced_holds(), 0);
@@ -135,9 +160,27 @@ TEST(Freezer, ASphereBalancedOnASaddleStaysDynamicWhenBalanceIsChecked) {
 
 TEST(Freezer, ASphereOnTheFloorFreezesWhenBalanceIsChecked) {
   // One touch right below the centre is a degenerate hull, but a floor is not a saddle.
-  BalanceScene checked(true, false);
+  BalanceScene checked(true, Arrangement::Floor);
   EXPECT_TRUE(checked.world.is_frozen(checked.top));
   EXPECT_EQ(checked.freezer.balanced_holds(), 0);
+}
+
+TEST(Freezer, ASphereWedgedByANeighbourLevelWithItStaysDynamic) {
+  // Counting the level neighbour as a support, the hull holds the centre and it freezes ...
+  BalanceScene level_counts(true, Arrangement::Wedge, -0.01);
+  EXPECT_TRUE(level_counts.world.is_frozen(level_counts.top));
+  // ... but a neighbour sphere supports only from below (the default): it is held.
+  BalanceScene checked(true, Arrangement::Wedge);
+  EXPECT_FALSE(checked.world.is_frozen(checked.top));
+  EXPECT_GT(checked.freezer.balanced_holds(), 0);
+}
+
+TEST(Freezer, ABalancedSphereFreezesOnceItsHoldIsOver) {
+  // Still on its saddle 0.1 s (settling) + 0.5 s (the hold) after it came to rest: frozen
+  // within the scene's 1 s.
+  BalanceScene short_hold(true, Arrangement::Saddle, 0.01, 0.5);
+  EXPECT_TRUE(short_hold.world.is_frozen(short_hold.top));
+  EXPECT_GT(short_hold.freezer.balanced_holds(), 0);
 }
 
 }  // namespace

@@ -71,6 +71,7 @@ freeze_distance = 0.012
 thaw_distance = 0.008
 freeze_interval = 0.1
 freeze_margin = -1.0
+balance_hold = 4.0
 friction = "anchored"
 erp = 0.4
 cfm = 0.001
@@ -179,6 +180,7 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(v.thaw_distance_m, 0.008);
   EXPECT_EQ(v.freeze_interval_s, 0.1);
   EXPECT_EQ(v.freeze_margin_m, -1.0);
+  EXPECT_EQ(v.balance_hold_s, 4.0);
   EXPECT_FALSE(v.ccd);
   EXPECT_EQ(v.friction, FrictionModel::Anchored);
   EXPECT_EQ(v.erp, 0.4);
