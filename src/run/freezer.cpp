@@ -140,14 +140,22 @@ void Freezer::retire_far_from_dynamic(World& world) {
   }
 }
 
-// The touches are found from positions, not from Bullet's contact manifolds: Bullet does not
-// update the manifolds of a sleeping body, and one that fell asleep before a neighbour was
-// recalled has no manifold with it at all. A sphere neighbour supports only from below: one
-// level with the centre pushes it down as soon as it sinks (a flat wall does not).
-std::vector<Eigen::Vector3d> Freezer::touch_points_m(const World& world, int id) const {
+// How far the sphere's centre lies inside the hull of its supports (geometry/support_margin.h);
+// +infinity on a floor. The touches are found from positions, not from Bullet's contact
+// manifolds: Bullet does not update the manifolds of a sleeping body, and one that fell
+// asleep before a neighbour was recalled has no manifold with it at all. A sphere neighbour
+// supports only from below: one level with the centre pushes it down as soon as it sinks (a
+// flat wall does not). A floor touches right below the centre, a hull of one point, but it is
+// not a saddle: moved sideways the sphere still rests there (neutral, not unstable).
+double Freezer::support_margin_m(const World& world, int id) const {
   const Eigen::Vector3d p = world.position_m(id);
   const double r = world.spec(id).radius_m;
   std::vector<Eigen::Vector3d> touches;
+  for (const Plane& wall : settings_.wall_planes) {
+    if (wall.distance_m(p) >= r + settings_.touch_gap_m) continue;
+    if (wall.normal.z() > kFloorNormalZ) return std::numeric_limits<double>::infinity();
+    touches.push_back(p - wall.normal * r);
+  }
   auto touch_sphere = [&](int other) {
     if (other == id || world.spec(other).shape != BodyShape::Sphere) return;
     const Eigen::Vector3d q = world.position_m(other);
@@ -160,24 +168,11 @@ std::vector<Eigen::Vector3d> Freezer::touch_points_m(const World& world, int id)
   const double query_m = settings_.contact_reach_m + settings_.touch_gap_m;
   frozen_.for_each_near(p, query_m, touch_sphere);
   dynamic_.for_each_near(p, query_m, touch_sphere);
-  for (const Plane& wall : settings_.wall_planes) {
-    if (wall.distance_m(p) < r + settings_.touch_gap_m) touches.push_back(p - wall.normal * r);
-  }
-  return touches;
-}
-
-// A sphere on a horizontal wall touches it right below its centre: a hull of one point, but
-// not a saddle. Moved sideways it still rests there (neutral, not unstable).
-bool Freezer::rests_on_a_floor(const World& world, int id) const {
-  const Eigen::Vector3d p = world.position_m(id);
-  const double r = world.spec(id).radius_m;
-  for (const Plane& wall : settings_.wall_planes) {
-    if (wall.normal.z() > kFloorNormalZ && wall.distance_m(p) < r + settings_.touch_gap_m) return true;
-  }
-  return false;
+  return horizontal_support_margin_m(p, touches, settings_.above_tolerance_m);
 }
 
 void Freezer::hold_balanced_spheres(const World& world, double t_s) {
+  if (settled_.empty()) return;
   dynamic_.clear();
   for (BodyId id : world.dynamic_bodies()) dynamic_.insert(id, world.position_m(id));
   std::vector<int> resting;
@@ -186,9 +181,8 @@ void Freezer::hold_balanced_spheres(const World& world, double t_s) {
   const double hold_until_still_s = settings_.settle_time_s + settings_.balance_hold_s;
   for (int id : settled_) {
     const bool held_long_enough = t_s - still_since_s_[size_t(id)] >= hold_until_still_s;
-    const bool balanced = world.spec(id).shape == BodyShape::Sphere && !held_long_enough && !rests_on_a_floor(world, id) &&
-                          horizontal_support_margin_m(world.position_m(id), touch_points_m(world, id),
-                                                      settings_.above_tolerance_m) < *settings_.min_support_margin_m;
+    const bool balanced = world.spec(id).shape == BodyShape::Sphere && !held_long_enough &&
+                          support_margin_m(world, id) < *settings_.min_support_margin_m;
     if (balanced) {
       unsettled_ids_.push_back(id);
       ++balanced_holds_;

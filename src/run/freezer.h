@@ -75,8 +75,7 @@ class Freezer {
   void track_settling(const World& world, double t_s);
   void thaw_near_moving(World& world);
   void recall_near_dynamic(World& world);
-  std::vector<Eigen::Vector3d> touch_points_m(const World& world, int id) const;
-  bool rests_on_a_floor(const World& world, int id) const;
+  double support_margin_m(const World& world, int id) const;
   void hold_balanced_spheres(const World& world, double t_s);
   void freeze_far_from_unsettled(World& world, double t_s);
   void retire_far_from_dynamic(World& world);
