@@ -19,4 +19,17 @@ namespace packsim {
 double horizontal_support_margin_m(const Eigen::Vector3d& centre_m, const std::vector<Eigen::Vector3d>& contact_points_m,
                                    double above_tolerance_m);
 
+// The margin and the horizontal direction in which the sphere would tip: out across the
+// hull's nearest edge when the centre is inside (the side with the missing support), away
+// from the hull when it is outside. On a hull of one or two points with the centre right
+// over it (a sphere on top of another, or on a two-support saddle), every such direction
+// is equally good; the one given is fixed by the points alone: +x over one point, the left
+// normal of the segment (taken from its lower to its higher x) over two. Zero with no point.
+struct SupportMargin {
+  double margin_m;
+  Eigen::Vector2d tip_direction;  // unit, or zero
+};
+SupportMargin horizontal_support(const Eigen::Vector3d& centre_m, const std::vector<Eigen::Vector3d>& contact_points_m,
+                                 double above_tolerance_m);
+
 }  // namespace packsim

@@ -147,13 +147,13 @@ void Freezer::retire_far_from_dynamic(World& world) {
 // supports only from below: one level with the centre pushes it down as soon as it sinks (a
 // flat wall does not). A floor touches right below the centre, a hull of one point, but it is
 // not a saddle: moved sideways the sphere still rests there (neutral, not unstable).
-double Freezer::support_margin_m(const World& world, int id) const {
+SupportMargin Freezer::support(const World& world, int id) const {
   const Eigen::Vector3d p = world.position_m(id);
   const double r = world.spec(id).radius_m;
   std::vector<Eigen::Vector3d> touches;
   for (const Plane& wall : settings_.wall_planes) {
     if (wall.distance_m(p) >= r + settings_.touch_gap_m) continue;
-    if (wall.normal.z() > kFloorNormalZ) return std::numeric_limits<double>::infinity();
+    if (wall.normal.z() > kFloorNormalZ) return {std::numeric_limits<double>::infinity(), Eigen::Vector2d::Zero()};
     touches.push_back(p - wall.normal * r);
   }
   auto touch_sphere = [&](int other) {
@@ -168,26 +168,38 @@ double Freezer::support_margin_m(const World& world, int id) const {
   const double query_m = settings_.contact_reach_m + settings_.touch_gap_m;
   frozen_.for_each_near(p, query_m, touch_sphere);
   dynamic_.for_each_near(p, query_m, touch_sphere);
-  return horizontal_support_margin_m(p, touches, settings_.above_tolerance_m);
+  return horizontal_support(p, touches, settings_.above_tolerance_m);
 }
 
-void Freezer::hold_balanced_spheres(const World& world, double t_s) {
+void Freezer::hold_balanced_spheres(World& world, double t_s) {
   if (settled_.empty()) return;
   dynamic_.clear();
   for (BodyId id : world.dynamic_bodies()) dynamic_.insert(id, world.position_m(id));
+  if (kicks_.size() < size_t(world.body_count())) kicks_.resize(size_t(world.body_count()), 0);
   std::vector<int> resting;
   resting.reserve(settled_.size());
   // still_since_s_ is when the body last became still; it settled settle_time later.
   const double hold_until_still_s = settings_.settle_time_s + settings_.balance_hold_s;
   for (int id : settled_) {
-    const bool held_long_enough = t_s - still_since_s_[size_t(id)] >= hold_until_still_s;
-    const bool balanced = world.spec(id).shape == BodyShape::Sphere && !held_long_enough &&
-                          support_margin_m(world, id) < *settings_.min_support_margin_m;
-    if (balanced) {
-      unsettled_ids_.push_back(id);
-      ++balanced_holds_;
-    } else {
+    // Kicked as often as allowed and still balanced: no push tips it, and it freezes.
+    const bool kicks_spent = kicks_[size_t(id)] >= settings_.max_balance_kicks;
+    const bool held_long_enough = kicks_spent || t_s - still_since_s_[size_t(id)] >= hold_until_still_s;
+    if (world.spec(id).shape != BodyShape::Sphere || held_long_enough) {
       resting.push_back(id);
+      continue;
+    }
+    const SupportMargin s = support(world, id);
+    if (s.margin_m >= *settings_.min_support_margin_m) {
+      resting.push_back(id);
+      continue;
+    }
+    unsettled_ids_.push_back(id);
+    ++balanced_holds_;
+    if (settings_.balance_kick_m_per_s > 0 && s.tip_direction != Eigen::Vector2d::Zero()) {
+      world.kick(id, settings_.balance_kick_m_per_s * Eigen::Vector3d(s.tip_direction.x(), s.tip_direction.y(), 0));
+      ++kicks_[size_t(id)];
+      ++balance_kicks_;
+      still_since_s_[size_t(id)] = kMoving;  // kicked: it must settle again, and its hold restarts
     }
   }
   settled_.swap(resting);
@@ -230,8 +242,11 @@ void Freezer::update(World& world, double t_s, bool force) {
 std::string Freezer::save_state() const {
   ExactWriter out;
   out.word("freezer").real(next_freeze_s_).integer(freezes_).integer(thaws_).integer(balanced_holds_);
+  out.integer(balance_kicks_);
   out.integer(std::int64_t(still_since_s_.size()));
   for (double t : still_since_s_) out.real(t);
+  out.integer(std::int64_t(kicks_.size()));
+  for (int k : kicks_) out.integer(k);
   out.newline();
   return out.str();
 }
@@ -243,8 +258,11 @@ void Freezer::restore_state(const std::string& state, const World& world) {
   freezes_ = in.integer();
   thaws_ = in.integer();
   balanced_holds_ = in.integer();
+  balance_kicks_ = in.integer();
   still_since_s_.assign(size_t(in.integer()), kMoving);
   for (double& t : still_since_s_) t = in.real();
+  kicks_.assign(size_t(in.integer()), 0);
+  for (int& k : kicks_) k = int(in.integer());
   frozen_.clear();
   colliders_.clear();
   collider_slot_.assign(size_t(world.body_count()), -1);

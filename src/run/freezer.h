@@ -6,7 +6,8 @@
 // step. A thawed body starts at rest, so it thaws its own neighbours only once it is set
 // moving: no cascade through a resting pile. A settled sphere that is only balanced (on a
 // saddle, or held by friction: geometry/support_margin.h) is not frozen where it stands,
-// since nothing could then push it into the pocket beside it (docs/physics.md).
+// since nothing could then push it into the pocket beside it (docs/physics.md); it may be
+// kicked over the edge it balances on instead.
 //
 // Why per body and not per Bullet island: Bullet sleeps an island only when all of it is
 // still, and one rolling sphere keeps every body it ever thawed awake with it. Freezing the
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "geometry/plane.h"
+#include "geometry/support_margin.h"
 #include "run/spatial_hash.h"
 #include "sim/world.h"
 
@@ -50,6 +52,12 @@ struct FreezeSettings {
   // A balanced sphere that stays still this long after it settled freezes after all: later
   // impacts had their chance to tip it, and it is held (by friction, or a wedge) for good.
   double balance_hold_s = 10.0;
+  // A balanced sphere found still is kicked this fast (m/s, horizontally) in the direction it
+  // would tip (geometry/support_margin.h): the push a real pile never lacks (docs/physics.md).
+  // Once it has had `max_balance_kicks` kicks in all, no push tips it: balanced again, it
+  // freezes, as when its hold is over. 0: no kicks, only the hold.
+  double balance_kick_m_per_s = 0.0;
+  int max_balance_kicks = 3;
   double touch_gap_m = 0.0001;          // surfaces closer than this touch
   double above_tolerance_m = 0.000025;  // wall touches this far above a centre still support it
   double sphere_support_depth_m = 0.00005;  // a sphere's touch supports only this far below
@@ -70,13 +78,14 @@ class Freezer {
   std::int64_t thaws() const { return thaws_; }
   // Freeze passes at which a settled sphere was kept dynamic because it was balanced.
   std::int64_t balanced_holds() const { return balanced_holds_; }
+  std::int64_t balance_kicks() const { return balance_kicks_; }
 
  private:
   void track_settling(const World& world, double t_s);
   void thaw_near_moving(World& world);
   void recall_near_dynamic(World& world);
-  double support_margin_m(const World& world, int id) const;
-  void hold_balanced_spheres(const World& world, double t_s);
+  SupportMargin support(const World& world, int id) const;
+  void hold_balanced_spheres(World& world, double t_s);
   void freeze_far_from_unsettled(World& world, double t_s);
   void retire_far_from_dynamic(World& world);
   void add_collider(int id);
@@ -93,8 +102,9 @@ class Freezer {
   std::vector<Eigen::Vector3d> recalled_at_m_;
   std::vector<int> colliders_;      // frozen bodies in Bullet's world, in a deterministic order
   std::vector<int> collider_slot_;  // per body id: index in colliders_, or -1
+  std::vector<int> kicks_;  // per body id: balance kicks so far
   std::vector<int> settled_, unsettled_ids_, moving_;  // scratch, filled by track_settling
-  std::int64_t freezes_ = 0, thaws_ = 0, balanced_holds_ = 0;
+  std::int64_t freezes_ = 0, thaws_ = 0, balanced_holds_ = 0, balance_kicks_ = 0;
 };
 
 }  // namespace packsim

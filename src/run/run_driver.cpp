@@ -119,6 +119,7 @@ FreezeSettings freeze_settings(const ScenarioSpec& spec, const Container& contai
     f.wall_planes = container.wall_planes();
   }
   f.balance_hold_s = spec.solver.balance_hold_s;
+  f.balance_kick_m_per_s = spec.solver.balance_kick_m_per_s;
   // Surfaces within 2 % of a size touch (a resting contact overlaps by about 0.1 %). A wall
   // touch up to 1 % of a size above the centre still counts as a support (a vertical wall
   // props a sphere at its equator); a sphere's touch must be 1 % of a size below it.
@@ -324,6 +325,7 @@ class Loop {
     r.freezes = freezer_.freezes();
     r.thaws = freezer_.thaws();
     r.balanced_holds = freezer_.balanced_holds();
+    r.balance_kicks = freezer_.balance_kicks();
     return r;
   }
 

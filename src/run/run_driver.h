@@ -70,6 +70,7 @@ struct RunResult {
   std::int64_t freezes = 0, thaws = 0;  // solver.freeze: bodies frozen and thawed
   // solver.freeze_margin: freeze passes that kept a settled sphere dynamic (balanced)
   std::int64_t balanced_holds = 0;
+  std::int64_t balance_kicks = 0;  // solver.balance_kick: kicks given to balanced spheres
 };
 
 // WorldSettings for a prepared scenario: the length unit is the particle size and the

@@ -46,6 +46,7 @@ nlohmann::json make_summary(const ScenarioSpec& spec, const RunResult& r, const 
   j["freezes"] = r.freezes;
   j["thaws"] = r.thaws;
   j["balanced_holds"] = r.balanced_holds;
+  j["balance_kicks"] = r.balance_kicks;
   j["settings"] = toml_to_json(info.resolved_toml);
   j["files"] = {{"packing", "packing.dump"},
                 {"timeseries", "timeseries.csv"},

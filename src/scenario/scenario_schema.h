@@ -146,6 +146,7 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
   v.optional_number("freeze_margin", s.freeze_margin_m,
                     Key::in("m").unset_means(kDefaultFreezeMarginSizes * particle_size_m(particles), "0.02 particle sizes"));
   v.number("balance_hold", s.balance_hold_s, Key::in("s"));
+  v.number("balance_kick", s.balance_kick_m_per_s, Key::in("m/s"));
   v.number("freeze_interval", s.freeze_interval_s, Key::in("s"));
   v.choice("friction", s.friction, kFrictionModels, Key{});
   v.number("erp", s.erp, Key{});

@@ -91,6 +91,7 @@ struct SolverSpec {
   // supports (geometry/support_margin.h); negative: no check. Default kDefaultFreezeMarginSizes.
   std::optional<double> freeze_margin_m;
   double balance_hold_s = 10.0;  // a balanced sphere still this long freezes after all
+  double balance_kick_m_per_s = 0.0;  // a balanced sphere is kicked this fast to tip it; 0: never
   double freeze_interval_s = 0.05;
   // Contact solver tuning (docs/accuracy.md): how friction rows are built, the fraction of a
   // penetration corrected per step (Bullet's contact ERP), the constraint force mixing of

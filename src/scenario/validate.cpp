@@ -174,6 +174,7 @@ void check_solver(Checker& c, const SolverSpec& s) {
   c.optional_greater("solver.thaw_distance", s.thaw_distance_m, 0);
   c.greater("solver.freeze_interval", s.freeze_interval_s, 0);
   c.at_least("solver.balance_hold", s.balance_hold_s, 0);
+  c.at_least("solver.balance_kick", s.balance_kick_m_per_s, 0);
   if (s.freeze_margin_m && !std::isfinite(*s.freeze_margin_m)) c.fail("solver.freeze_margin", "must be a finite number", *s.freeze_margin_m);
   c.greater("solver.sleep_time", s.sleep_time_s, 0);
   if (!(s.erp > 0 && s.erp <= 1)) c.fail("solver.erp", "must be in (0, 1]", s.erp);

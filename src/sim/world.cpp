@@ -448,6 +448,14 @@ double World::angular_speed2_rad2_per_s2(BodyId id) const {
   return double(impl_->bodies[size_t(id)]->getAngularVelocity().length2());
 }
 
+void World::kick(BodyId id, const Eigen::Vector3d& dv_m_per_s) {
+  Impl& w = *impl_;
+  if (w.frozen[size_t(id)]) throw std::logic_error("World::kick: body " + std::to_string(id) + " is frozen");
+  btRigidBody* b = w.bodies[size_t(id)];
+  b->setLinearVelocity(b->getLinearVelocity() + to_bt(dv_m_per_s, w.velocity_unit));
+  b->activate(true);
+}
+
 void World::freeze(BodyId id) {
   Impl& w = *impl_;
   if (w.frozen[size_t(id)]) return;

@@ -147,6 +147,9 @@ class World {
   double max_speed_m_per_s() const;
   // Bring every body out of sleep (e.g. before a time-dependent effect starts).
   void wake_all();
+  // Add `dv_m_per_s` to a dynamic body's linear velocity and wake it (run/freezer.h tips a
+  // sphere off a saddle this way). A frozen body cannot move: it is an error to kick one.
+  void kick(BodyId id, const Eigen::Vector3d& dv_m_per_s);
 
   // Freezing takes a settled body out of the dynamics: it becomes a static collider, so it
   // still supports its neighbours but joins no simulation island, and a new contact on the

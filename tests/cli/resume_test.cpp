@@ -16,14 +16,14 @@ namespace packsim::test {
 namespace {
 
 // 60 spheres into the HSP with freezing, a checkpoint pass every 5 batches, each one written
-// (interval 0), and a trajectory frame every simulated second: every kind of output a resume
-// must continue.
+// (interval 0), a trajectory frame every simulated second, and balanced spheres kicked: every
+// kind of output and state a resume must continue.
 const std::string kCheckpointed =
     "seed = 7\n"
     "[container]\nkind = \"tetra1\"\nedge = 0.1\n"
     "[particles]\ncount = 60\ndiameter = 0.005\n"
     "[feed]\ninterval = 0.3\n"
-    "[solver]\nfreeze = true\n"
+    "[solver]\nfreeze = true\nbalance_kick = 0.02\n"
     "[output]\ntrajectory_interval = 1.0\ncheckpoint_every = 5\ncheckpoint_interval = 0\n";
 
 nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_text(path)); }
@@ -77,6 +77,9 @@ TEST(Resume, KilledRunEndsExactlyAsTheUninterruptedOne) {
   EXPECT_EQ(a["steps"], b["steps"]);
   EXPECT_EQ(a["solver_rows"], b["solver_rows"]);
   EXPECT_EQ(a["freezes"], b["freezes"]);
+  EXPECT_EQ(a["balanced_holds"], b["balanced_holds"]);
+  EXPECT_EQ(a["balance_kicks"], b["balance_kicks"]);
+  EXPECT_GT(a["balance_kicks"].get<int>(), 0) << "no sphere was kicked: the kicks' checkpoint state was not tested";
 }
 
 TEST(Resume, KilledDiceRunEndsWithTheSameAlignmentHistory) {

@@ -59,5 +59,46 @@ TEST(SupportMargin, TouchesAboveTheCentreDoNotSupport) {
   EXPECT_EQ(horizontal_support_margin_m(c, {{0, 0, 1}}, 1e-3), -std::numeric_limits<double>::infinity());
 }
 
+TEST(SupportMargin, TipsOverThePocketsMissingSupport) {
+  // On the hypotenuse of the three supports left, the sphere tips towards the missing one at
+  // (+, -): the hypotenuse's outward normal (1, -1) / sqrt(2).
+  const SupportMargin on = horizontal_support(Vector3d::Zero(), pocket_touches(Vector3d::Zero(), true), 1e-9);
+  EXPECT_NEAR(on.tip_direction.x(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(on.tip_direction.y(), -std::sqrt(0.5), 1e-12);
+  // Moved inside, towards (-, +), it still tips that way, across the nearest edge.
+  const Vector3d in(-0.01, 0.01, 0);
+  const SupportMargin inside = horizontal_support(in, pocket_touches(Vector3d::Zero(), true), 1e-9);
+  EXPECT_NEAR(inside.margin_m, 0.01 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(inside.tip_direction.x(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(inside.tip_direction.y(), -std::sqrt(0.5), 1e-12);
+  // In the full pocket the nearest edge is one of the square's sides: a unit axis.
+  const SupportMargin full = horizontal_support(Vector3d(0.05, 0, 0), pocket_touches(Vector3d(0.05, 0, 0), false), 1e-9);
+  EXPECT_NEAR(full.tip_direction.norm(), 1.0, 1e-12);
+}
+
+TEST(SupportMargin, TipsAwayFromAHullItHangsOutside) {
+  // Outside a triangle near its corner (1, 0): away from that corner.
+  const std::vector<Vector3d> triangle = {{1, 0, -1}, {-1, 1, -1}, {-1, -1, -1}};
+  const SupportMargin out = horizontal_support(Vector3d(2, 0, 0), triangle, 1e-9);
+  EXPECT_NEAR(out.margin_m, -1.0, 1e-12);
+  EXPECT_NEAR(out.tip_direction.x(), 1.0, 1e-12);
+  EXPECT_NEAR(out.tip_direction.y(), 0.0, 1e-12);
+}
+
+TEST(SupportMargin, TipsOffATwoSupportSaddleSideways) {
+  // Right over the segment between its supports: perpendicular to it (the segment's left
+  // normal, from its lower-x end); beside it: away from it.
+  const std::vector<Vector3d> two = {{0.3, 0, -0.3}, {-0.3, 0, -0.3}};
+  const SupportMargin over = horizontal_support(Vector3d::Zero(), two, 1e-9);
+  EXPECT_NEAR(over.tip_direction.x(), 0.0, 1e-12);
+  EXPECT_NEAR(over.tip_direction.y(), 1.0, 1e-12);
+  const SupportMargin beside = horizontal_support(Vector3d(0, -0.1, 0), two, 1e-9);
+  EXPECT_NEAR(beside.tip_direction.y(), -1.0, 1e-12);
+  // Over one support: away from it, or +x right on top of it.
+  EXPECT_NEAR(horizontal_support(Vector3d::Zero(), {{0.2, 0, -0.4}}, 1e-9).tip_direction.x(), -1.0, 1e-12);
+  EXPECT_NEAR(horizontal_support(Vector3d::Zero(), {{0, 0, -0.5}}, 1e-9).tip_direction.x(), 1.0, 1e-12);
+  EXPECT_EQ(horizontal_support(Vector3d::Zero(), {}, 1e-9).tip_direction, Eigen::Vector2d::Zero());
+}
+
 }  // namespace
 }  // namespace packsim

@@ -81,12 +81,12 @@ enum class Arrangement { Saddle, Floor, Wedge };
 
 struct BalanceScene {
   BalanceScene(bool check_balance, Arrangement arrangement, double sphere_support_depth_d = 0.01,
-               double balance_hold_s = 10.0)
+               double balance_hold_s = 10.0, double balance_kick_m_per_s = 0.0)
       : run(prepare_run(read_scenario_text("[container]\nkind = \"box\"\nsize = [0.05, 0.05, 0.05]\n"
                                            "[particles]\ncount = 3\ndiameter = 0.005\n[solver]\nfreeze = true\n",
                                            "balance.toml"))),
         world(world_settings(run.spec)),
-        freezer(settings(check_balance, sphere_support_depth_d, balance_hold_s)) {
+        freezer(settings(check_balance, sphere_support_depth_d, balance_hold_s, balance_kick_m_per_s)) {
     world.add_wall_planes(run.container.wall_planes(), ContactMaterial{});
     const double d = 0.005;
     BodySpec sphere;
@@ -124,7 +124,8 @@ struct BalanceScene {
       freezer.update(world, t);
     }
   }
-  FreezeSettings settings(bool check_balance, double sphere_support_depth_d, double balance_hold_s) const {
+  FreezeSettings settings(bool check_balance, double sphere_support_depth_d, double balance_hold_s,
+                          double balance_kick_m_per_s) const {
     FreezeSettings s;
     const double d = 0.005;
     s.contact_reach_m = 1.1 * d;
@@ -133,6 +134,7 @@ struct BalanceScene {
     s.above_tolerance_m = 0.01 * d;
     s.sphere_support_depth_m = sphere_support_depth_d * d;
     s.balance_hold_s = balance_hold_s;
+    s.balance_kick_m_per_s = balance_kick_m_per_s;
     if (check_balance) {
       s.min_support_margin_m = 0.02 * d;
       s.wall_planes = run.container.wall_planes();
@@ -181,6 +183,33 @@ TEST(Freezer, ABalancedSphereFreezesOnceItsHoldIsOver) {
   BalanceScene short_hold(true, Arrangement::Saddle, 0.01, 0.5);
   EXPECT_TRUE(short_hold.world.is_frozen(short_hold.top));
   EXPECT_GT(short_hold.freezer.balanced_holds(), 0);
+}
+
+TEST(Freezer, AKickTipsABalancedSphereOffItsSaddle) {
+  // Kicked at 2 cm/s perpendicular to the line of its two supports (+y: the segment's left
+  // normal), it rolls off them and comes to rest on the floor beside them, where it freezes.
+  // Lost potential energy: 0.8 d of height against the kick's (0.02 m/s)^2 / 2 / g = 0.004 d.
+  BalanceScene kicked(true, Arrangement::Saddle, 0.01, 10.0, 0.02);
+  const double d = 0.005;
+  EXPECT_EQ(kicked.freezer.balance_kicks(), 1);
+  const Eigen::Vector3d p = kicked.world.position_m(kicked.top);
+  EXPECT_NEAR(p.z(), d / 2, 0.01 * d);
+  EXPECT_GT(p.y(), 0.5 * d);  // on the kicked side
+  EXPECT_TRUE(kicked.world.is_frozen(kicked.top));
+  // With no kick it still sits on the saddle (the first test above), held dynamic.
+  BalanceScene unkicked(true, Arrangement::Saddle);
+  EXPECT_EQ(unkicked.freezer.balance_kicks(), 0);
+  EXPECT_NEAR(unkicked.world.position_m(unkicked.top).z(), d / 2 + std::sqrt(d * d - 0.36 * d * d), 0.01 * d);
+}
+
+TEST(Freezer, AWedgedSphereFreezesOnceItsKicksAreSpent) {
+  // The wedge keeps its sphere against a 5 mm/s kick: it settles again, balanced, and is
+  // kicked again until its kicks are spent. Then no push tips it, and it freezes within the
+  // scene's 1 s, long before its 10 s hold would be over.
+  BalanceScene wedged(true, Arrangement::Wedge, 0.01, 10.0, 0.005);
+  EXPECT_EQ(wedged.freezer.balance_kicks(), FreezeSettings{}.max_balance_kicks);
+  EXPECT_TRUE(wedged.world.is_frozen(wedged.top));
+  EXPECT_NEAR(wedged.world.position_m(wedged.top).z(), 3 * 0.005, 0.01 * 0.005);  // still wedged
 }
 
 }  // namespace

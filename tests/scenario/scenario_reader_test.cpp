@@ -72,6 +72,7 @@ thaw_distance = 0.008
 freeze_interval = 0.1
 freeze_margin = -1.0
 balance_hold = 4.0
+balance_kick = 0.03
 friction = "anchored"
 erp = 0.4
 cfm = 0.001
@@ -181,6 +182,7 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(v.freeze_interval_s, 0.1);
   EXPECT_EQ(v.freeze_margin_m, -1.0);
   EXPECT_EQ(v.balance_hold_s, 4.0);
+  EXPECT_EQ(v.balance_kick_m_per_s, 0.03);
   EXPECT_FALSE(v.ccd);
   EXPECT_EQ(v.friction, FrictionModel::Anchored);
   EXPECT_EQ(v.erp, 0.4);

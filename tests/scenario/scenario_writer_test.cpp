@@ -64,6 +64,7 @@ void expect_same_spec(const ScenarioSpec& a, const ScenarioSpec& b) {
   EXPECT_EQ(a.solver.thaw_distance_m, b.solver.thaw_distance_m);
   EXPECT_EQ(a.solver.freeze_margin_m, b.solver.freeze_margin_m);
   EXPECT_EQ(a.solver.balance_hold_s, b.solver.balance_hold_s);
+  EXPECT_EQ(a.solver.balance_kick_m_per_s, b.solver.balance_kick_m_per_s);
   EXPECT_EQ(a.solver.freeze_interval_s, b.solver.freeze_interval_s);
   EXPECT_EQ(a.solver.ccd, b.solver.ccd);
   EXPECT_EQ(a.stop.when, b.stop.when);
