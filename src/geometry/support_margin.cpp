@@ -75,9 +75,10 @@ SupportMargin horizontal_support(const Eigen::Vector3d& centre_m, const std::vec
     const Point2& a = hull[i];
     const Point2& b = hull[(i + 1) % hull.size()];
     // Distance of the origin to the left of edge a->b (inside, for a counter-clockwise hull).
-    const Point2 edge = (b - a).normalized();
-    const double left = cross(a, b, origin) / (b - a).norm();
-    if (left < inside.margin_m) inside = {left, Point2(edge.y(), -edge.x())};  // the right normal: outwards
+    const double length = (b - a).norm();
+    const double left = cross(a, b, origin) / length;
+    // The edge's right normal points outwards.
+    if (left < inside.margin_m) inside = {left, Point2(b.y() - a.y(), a.x() - b.x()) / length};
   }
   if (inside.margin_m >= 0) return inside;
   // Outside: the distance to the hull, negated, and away from its nearest point.

@@ -175,14 +175,16 @@ void Freezer::hold_balanced_spheres(World& world, double t_s) {
   if (settled_.empty()) return;
   dynamic_.clear();
   for (BodyId id : world.dynamic_bodies()) dynamic_.insert(id, world.position_m(id));
-  if (kicks_.size() < size_t(world.body_count())) kicks_.resize(size_t(world.body_count()), 0);
+  const bool kicking = settings_.balance_kick_m_per_s > 0;
+  // Without kicks the counts stay empty: nothing to keep, and nothing in the checkpoint.
+  if (kicking && kicks_.size() < size_t(world.body_count())) kicks_.resize(size_t(world.body_count()), 0);
   std::vector<int> resting;
   resting.reserve(settled_.size());
   // still_since_s_ is when the body last became still; it settled settle_time later.
   const double hold_until_still_s = settings_.settle_time_s + settings_.balance_hold_s;
   for (int id : settled_) {
     // Kicked as often as allowed and still balanced: no push tips it, and it freezes.
-    const bool kicks_spent = kicks_[size_t(id)] >= settings_.max_balance_kicks;
+    const bool kicks_spent = kicking && kicks_[size_t(id)] >= settings_.max_balance_kicks;
     const bool held_long_enough = kicks_spent || t_s - still_since_s_[size_t(id)] >= hold_until_still_s;
     if (world.spec(id).shape != BodyShape::Sphere || held_long_enough) {
       resting.push_back(id);
@@ -195,10 +197,9 @@ void Freezer::hold_balanced_spheres(World& world, double t_s) {
     }
     unsettled_ids_.push_back(id);
     ++balanced_holds_;
-    if (settings_.balance_kick_m_per_s > 0 && s.tip_direction != Eigen::Vector2d::Zero()) {
+    if (kicking && s.tip_direction != Eigen::Vector2d::Zero()) {
       world.kick(id, settings_.balance_kick_m_per_s * Eigen::Vector3d(s.tip_direction.x(), s.tip_direction.y(), 0));
       ++kicks_[size_t(id)];
-      ++balance_kicks_;
       still_since_s_[size_t(id)] = kMoving;  // kicked: it must settle again, and its hold restarts
     }
   }
@@ -242,7 +243,6 @@ void Freezer::update(World& world, double t_s, bool force) {
 std::string Freezer::save_state() const {
   ExactWriter out;
   out.word("freezer").real(next_freeze_s_).integer(freezes_).integer(thaws_).integer(balanced_holds_);
-  out.integer(balance_kicks_);
   out.integer(std::int64_t(still_since_s_.size()));
   for (double t : still_since_s_) out.real(t);
   out.integer(std::int64_t(kicks_.size()));
@@ -258,7 +258,6 @@ void Freezer::restore_state(const std::string& state, const World& world) {
   freezes_ = in.integer();
   thaws_ = in.integer();
   balanced_holds_ = in.integer();
-  balance_kicks_ = in.integer();
   still_since_s_.assign(size_t(in.integer()), kMoving);
   for (double& t : still_since_s_) t = in.real();
   kicks_.assign(size_t(in.integer()), 0);

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,7 +79,8 @@ class Freezer {
   std::int64_t thaws() const { return thaws_; }
   // Freeze passes at which a settled sphere was kept dynamic because it was balanced.
   std::int64_t balanced_holds() const { return balanced_holds_; }
-  std::int64_t balance_kicks() const { return balance_kicks_; }
+  // Kicks given to balanced spheres (balance_kick_m_per_s), all told.
+  std::int64_t balance_kicks() const { return std::accumulate(kicks_.begin(), kicks_.end(), std::int64_t(0)); }
 
  private:
   void track_settling(const World& world, double t_s);
@@ -104,7 +106,7 @@ class Freezer {
   std::vector<int> collider_slot_;  // per body id: index in colliders_, or -1
   std::vector<int> kicks_;  // per body id: balance kicks so far
   std::vector<int> settled_, unsettled_ids_, moving_;  // scratch, filled by track_settling
-  std::int64_t freezes_ = 0, thaws_ = 0, balanced_holds_ = 0, balance_kicks_ = 0;
+  std::int64_t freezes_ = 0, thaws_ = 0, balanced_holds_ = 0;
 };
 
 }  // namespace packsim
