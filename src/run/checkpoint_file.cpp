@@ -9,14 +9,17 @@
 namespace packsim {
 
 namespace {
-constexpr const char* kMagic = "packsim-checkpoint 1";
+// The format's version: raised whenever a section changes, so an older file is refused
+// with a reason instead of failing inside a section.
+constexpr const char* kFormat = "packsim-checkpoint";
+constexpr int kFormatVersion = 2;
 }
 
 std::string checkpoint_path(const std::string& run_dir) { return run_dir + "/checkpoint.txt"; }
 
 void write_checkpoint(const std::string& run_dir, const CheckpointFile& c) {
   std::ostringstream out;
-  out << kMagic << "\n"
+  out << kFormat << " " << kFormatVersion << "\n"
       << "program " << c.program_version << "\n"
       << "bullet " << c.bullet_precision << "\n"
       << "timeseries_bytes " << c.timeseries_bytes << "\n"
@@ -36,9 +39,13 @@ CheckpointFile read_checkpoint(const std::string& run_dir) {
     if (!(in >> key >> value) || key != name) throw std::runtime_error(path + ": expected '" + name + " VALUE'");
     return value;
   };
-  std::string magic;
-  std::getline(in, magic);
-  if (magic != kMagic) throw std::runtime_error(path + ": not a packsim checkpoint");
+  std::string format;
+  int version = 0;
+  if (!(in >> format >> version) || format != kFormat) throw std::runtime_error(path + ": not a packsim checkpoint");
+  if (version != kFormatVersion) {
+    throw std::runtime_error(path + ": checkpoint format " + std::to_string(version) + ", but this packsim reads format " +
+                             std::to_string(kFormatVersion) + ": the run cannot be continued, start it again");
+  }
   CheckpointFile c;
   c.program_version = field("program");
   c.bullet_precision = field("bullet");

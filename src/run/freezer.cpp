@@ -50,15 +50,17 @@ void Freezer::track_settling(const World& world, double t_s) {
     still_since_s_.resize(size_t(world.body_count()), kMoving);
     recalled_at_m_.resize(size_t(world.body_count()), Eigen::Vector3d::Constant(kMoving));
   }
-  const double vl2 = settings_.settle_linear_m_per_s * settings_.settle_linear_m_per_s;
-  const double wa2 = settings_.settle_angular_rad_per_s * settings_.settle_angular_rad_per_s;
+  if (settings_.settle_drift_m && anchor_m_.size() < size_t(world.body_count())) {
+    anchor_m_.resize(size_t(world.body_count()), Eigen::Vector3d::Constant(kMoving));
+    anchor_orientation_.resize(size_t(world.body_count()), Eigen::Quaterniond::Identity());
+  }
   const double vm2 = settings_.moving_speed_m_per_s * settings_.moving_speed_m_per_s;
   // Half a microsecond of slack: still_since and t_s are sums of the same time steps.
   const double settled_after_s = settings_.settle_time_s - 5e-7;
   for (BodyId id : world.dynamic_bodies()) {
     double& since = still_since_s_[size_t(id)];
-    const double v2 = world.speed2_m2_per_s2(id);
-    const bool still = !world.is_awake(id) || (v2 < vl2 && world.angular_speed2_rad2_per_s2(id) < wa2);
+    const bool still = !world.is_awake(id) ||
+                       (settings_.settle_drift_m ? still_by_drift(world, id, t_s) : still_by_speed(world, id));
     if (!still) {
       since = kMoving;
     } else if (std::isnan(since)) {
@@ -66,8 +68,44 @@ void Freezer::track_settling(const World& world, double t_s) {
     }
     const bool settled = !world.is_awake(id) || (still && t_s - since >= settled_after_s);
     (settled ? settled_ : unsettled_ids_).push_back(id);
-    if (v2 > vm2) moving_.push_back(id);
+    if (world.speed2_m2_per_s2(id) > vm2) moving_.push_back(id);
   }
+}
+
+bool Freezer::still_by_speed(const World& world, BodyId id) const {
+  const double vl2 = settings_.settle_linear_m_per_s * settings_.settle_linear_m_per_s;
+  const double wa2 = settings_.settle_angular_rad_per_s * settings_.settle_angular_rad_per_s;
+  return world.speed2_m2_per_s2(id) < vl2 && world.angular_speed2_rad2_per_s2(id) < wa2;
+}
+
+// A body that leaves the ball around its anchor is anchored again where it is, and its
+// window starts now: so it is always "still", and settled once it stayed in one ball for
+// settle_time. A cube's corners move 2 R sin(angle / 2) = 2 R sqrt(1 - cos^2(angle / 2)) when
+// it turns by `angle` (R: its bounding radius), and must stay within the ball too.
+bool Freezer::still_by_drift(const World& world, BodyId id, double t_s) {
+  const double drift_m = *settings_.settle_drift_m;
+  Eigen::Vector3d& at = anchor_m_[size_t(id)];
+  const Eigen::Vector3d p = world.position_m(id);
+  const bool sphere = world.spec(id).shape == BodyShape::Sphere;
+  const Eigen::Quaterniond q = sphere ? Eigen::Quaterniond::Identity() : world.state(id).orientation;
+  bool inside = !std::isnan(at.x()) && (p - at).squaredNorm() < drift_m * drift_m;
+  if (inside && !sphere) {
+    const double cos_half = std::abs(anchor_orientation_[size_t(id)].dot(q));
+    const double corner_m = 2.0 * world.spec(id).half_extents_m.norm() * std::sqrt(std::max(0.0, 1.0 - cos_half * cos_half));
+    inside = corner_m < drift_m;
+  }
+  if (!inside) {
+    at = p;
+    anchor_orientation_[size_t(id)] = q;
+    still_since_s_[size_t(id)] = t_s;
+  }
+  return true;
+}
+
+// Thawed or kicked: the body must settle again from scratch.
+void Freezer::restart_settling(BodyId id) {
+  still_since_s_[size_t(id)] = kMoving;
+  if (settings_.settle_drift_m) anchor_m_[size_t(id)] = Eigen::Vector3d::Constant(kMoving);
 }
 
 void Freezer::thaw_near_moving(World& world) {
@@ -90,7 +128,7 @@ void Freezer::thaw_near_moving(World& world) {
     frozen_.erase(f, world.position_m(f));
     remove_collider(f);
     world.thaw(f);
-    still_since_s_[size_t(f)] = kMoving;  // it must settle again before it can refreeze
+    restart_settling(f);  // it must settle again before it can refreeze
     recalled_at_m_[size_t(f)] = Eigen::Vector3d::Constant(kMoving);  // and look around itself
     ++thaws_;
   }
@@ -200,7 +238,7 @@ void Freezer::hold_balanced_spheres(World& world, double t_s) {
     if (kicking && s.tip_direction != Eigen::Vector2d::Zero()) {
       world.kick(id, settings_.balance_kick_m_per_s * Eigen::Vector3d(s.tip_direction.x(), s.tip_direction.y(), 0));
       ++kicks_[size_t(id)];
-      still_since_s_[size_t(id)] = kMoving;  // kicked: it must settle again, and its hold restarts
+      restart_settling(id);  // kicked: it must settle again, and its hold restarts
     }
   }
   settled_.swap(resting);
@@ -247,6 +285,11 @@ std::string Freezer::save_state() const {
   for (double t : still_since_s_) out.real(t);
   out.integer(std::int64_t(kicks_.size()));
   for (int k : kicks_) out.integer(k);
+  out.integer(std::int64_t(anchor_m_.size()));
+  for (size_t i = 0; i < anchor_m_.size(); ++i) {
+    for (int a = 0; a < 3; ++a) out.real(anchor_m_[i][a]);
+    for (double c : anchor_orientation_[i].coeffs()) out.real(c);
+  }
   out.newline();
   return out.str();
 }
@@ -262,6 +305,12 @@ void Freezer::restore_state(const std::string& state, const World& world) {
   for (double& t : still_since_s_) t = in.real();
   kicks_.assign(size_t(in.integer()), 0);
   for (int& k : kicks_) k = int(in.integer());
+  anchor_m_.assign(size_t(in.integer()), Eigen::Vector3d::Zero());
+  anchor_orientation_.assign(anchor_m_.size(), Eigen::Quaterniond::Identity());
+  for (size_t i = 0; i < anchor_m_.size(); ++i) {
+    for (int a = 0; a < 3; ++a) anchor_m_[i][a] = in.real();
+    for (int c = 0; c < 4; ++c) anchor_orientation_[i].coeffs()[c] = in.real();
+  }
   frozen_.clear();
   colliders_.clear();
   collider_slot_.assign(size_t(world.body_count()), -1);

@@ -1,6 +1,8 @@
 // Freezer: keeps the work of a growing pile where things move. A body is *settled* once it
 // has stayed below the sleeping thresholds (linear and angular) for `settle_time`, or Bullet
-// has put it to sleep. A settled body with no unsettled body within `freeze_distance` is
+// has put it to sleep. With `settle_drift_m` set, settling is judged over the window
+// instead: settled once the body has stayed within that distance of where it was
+// `settle_time` ago (a jolt that shakes a body in place does not restart its clock). A settled body with no unsettled body within `freeze_distance` is
 // frozen (World::freeze: a static collider that joins no island); a frozen body with a
 // moving body (faster than `moving_speed`) within `thaw_distance` is thawed before the next
 // step. A thawed body starts at rest, so it thaws its own neighbours only once it is set
@@ -41,6 +43,11 @@ struct FreezeSettings {
   double settle_linear_m_per_s = 0.015;  // settled: slower than this ...
   double settle_angular_rad_per_s = 6.0;  // ... and turning slower than this ...
   double settle_time_s = 0.1;             // ... for this long
+  // Settling over a window: a body is still while its centre stays within this distance of
+  // its anchor (where it was when its window began) and, for a cube, its corners do too;
+  // leaving the ball starts a new window there. The speed thresholds are then not used for
+  // settling (they still decide what is moving). Unset: the speed thresholds at every step.
+  std::optional<double> settle_drift_m;
   // A frozen body closer than this to a dynamic one (centre to centre) may be touched by it:
   // twice the particles' bounding radius plus contact slack. It must be in Bullet's world.
   double contact_reach_m = 0.0055;
@@ -84,6 +91,9 @@ class Freezer {
 
  private:
   void track_settling(const World& world, double t_s);
+  bool still_by_speed(const World& world, BodyId id) const;
+  bool still_by_drift(const World& world, BodyId id, double t_s);
+  void restart_settling(BodyId id);
   void thaw_near_moving(World& world);
   void recall_near_dynamic(World& world);
   SupportMargin support(const World& world, int id) const;
@@ -100,6 +110,9 @@ class Freezer {
   SpatialHash unsettled_;         // cell = freeze distance; rebuilt at each freeze pass
   SpatialHash dynamic_;           // cell = retire distance; rebuilt at each freeze pass
   std::vector<double> still_since_s_;  // per body id: when it last became still, NaN if moving
+  // settle_drift_m only, per body id: where its settling window began (NaN: no window).
+  std::vector<Eigen::Vector3d> anchor_m_;
+  std::vector<Eigen::Quaterniond> anchor_orientation_;
   // Per body id: where it last recalled its surroundings (NaN: never, or since thawed).
   std::vector<Eigen::Vector3d> recalled_at_m_;
   std::vector<int> colliders_;      // frozen bodies in Bullet's world, in a deterministic order

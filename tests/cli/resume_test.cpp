@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -23,7 +24,7 @@ const std::string kCheckpointed =
     "[container]\nkind = \"tetra1\"\nedge = 0.1\n"
     "[particles]\ncount = 60\ndiameter = 0.005\n"
     "[feed]\ninterval = 0.3\n"
-    "[solver]\nfreeze = true\nbalance_kick = 0.02\n"
+    "[solver]\nfreeze = true\nbalance_kick = 0.02\nsettle_drift = 0.0005\n"
     "[output]\ntrajectory_interval = 1.0\ncheckpoint_every = 5\ncheckpoint_interval = 0\n";
 
 nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_text(path)); }
@@ -129,6 +130,15 @@ TEST(Resume, RefusesWhatItCannotContinue) {
 
   const CommandResult nothing = run_packsim("run --resume " + dir.path());
   EXPECT_EQ(nothing.exit_status, 2) << nothing.output;
+
+  // A checkpoint of an older format is refused with its reason, not misread.
+  std::filesystem::create_directory(dir.file("old"));
+  std::filesystem::copy_file(dir.file("done") + "/scenario.resolved.toml", dir.file("old") + "/scenario.resolved.toml");
+  write_text(dir.file("old") + "/checkpoint.txt", "packsim-checkpoint 1\nprogram 0.1.0\n");
+  const CommandResult old_format = run_packsim("run --resume " + dir.file("old"));
+  EXPECT_EQ(old_format.exit_status, 2) << old_format.output;
+  EXPECT_NE(old_format.output.find("checkpoint format 1, but this packsim reads format 2"), std::string::npos)
+      << old_format.output;
 
   const CommandResult with_set = run_packsim("run --resume " + dir.file("done") + " --set seed=2");
   EXPECT_EQ(with_set.exit_status, 2) << with_set.output;

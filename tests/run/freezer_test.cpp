@@ -212,5 +212,72 @@ TEST(Freezer, AWedgedSphereFreezesOnceItsKicksAreSpent) {
   EXPECT_NEAR(wedged.world.position_m(wedged.top).z(), 3 * 0.005, 0.01 * 0.005);  // still wedged
 }
 
+// Settling over a window (settle_drift_m). A body alone on the floor of a box for 1 s, the
+// freezer judging it after every step:
+//   Hopping:  a sphere kicked up at 3 cm/s every 20 ms. Each hop rises v^2 / 2g = 0.046 mm
+//             and lasts 2v / g = 6 ms, so its speed passes the 15 mm/s settling speed at
+//             every hop, while its centre stays within 0.05 mm of where it rests.
+//   Spinning: a cube turning about the vertical at 0.5 rad/s on a frictionless floor: its
+//             centre stands still, its speeds stay below the thresholds (0 m/s, 0.5 rad/s <
+//             6 rad/s), and its corners (R = 4.3 mm out) move 0.2 mm in 0.1 s.
+enum class Motion { Hopping, Spinning };
+
+bool frozen_after_1_s(Motion motion, std::optional<double> settle_drift_m) {
+  const PreparedRun run = prepare_run(read_scenario_text(
+      "[container]\nkind = \"box\"\nsize = [0.05, 0.05, 0.05]\n"
+      "[particles]\ncount = 1\ndiameter = 0.005\n[solver]\nfreeze = true\nsleeping = false\n",
+      "drift.toml"));
+  World world(world_settings(run.spec));
+  ContactMaterial frictionless;
+  frictionless.friction = 0;
+  frictionless.rolling_friction = 0;
+  world.add_wall_planes(run.container.wall_planes(), motion == Motion::Spinning ? frictionless : ContactMaterial{});
+  const double d = 0.005;
+  BodySpec body;
+  body.mass_kg = 1.6e-4;
+  if (motion == Motion::Spinning) {
+    body.shape = BodyShape::Box;
+    body.half_extents_m = Eigen::Vector3d::Constant(d / 2);
+    body.position_m = {0, 0, d / 2};
+    body.angular_velocity_rad_per_s = {0, 0, 0.5};
+    body.material = frictionless;
+  } else {
+    body.radius_m = d / 2;
+    body.position_m = {0, 0, d / 2};
+  }
+  const BodyId id = world.add_body(body);
+  FreezeSettings s;
+  s.contact_reach_m = 1.1 * d;
+  s.recall_slack_m = 0.25 * d;
+  s.settle_drift_m = settle_drift_m;
+  Freezer freezer(s);
+  double t = 0;
+  for (int step = 0; step < 1000 && !world.is_frozen(id); ++step) {
+    if (motion == Motion::Hopping && step % 20 == 0) world.kick(id, {0, 0, 0.03});
+    world.step();
+    t += run.spec.solver.timestep_s;
+    freezer.update(world, t);
+  }
+  return world.is_frozen(id);
+}
+
+TEST(Freezer, ASphereHoppingInPlaceSettlesOverAWindowOnly) {
+  // By speed, each hop restarts its clock: never still for 0.1 s, never frozen.
+  EXPECT_FALSE(frozen_after_1_s(Motion::Hopping, std::nullopt));
+  // Over a window, it stays within 0.1 mm (0.02 d) of its anchor: settled, frozen.
+  EXPECT_TRUE(frozen_after_1_s(Motion::Hopping, 0.02 * 0.005));
+  // A ball smaller than its hops is left at every hop: never settled.
+  EXPECT_FALSE(frozen_after_1_s(Motion::Hopping, 0.004 * 0.005));
+}
+
+TEST(Freezer, ACubeTurningInPlaceIsNotSettledOverAWindow) {
+  // Below both speed thresholds, it settles by speed and freezes, still turning ...
+  EXPECT_TRUE(frozen_after_1_s(Motion::Spinning, std::nullopt));
+  // ... but its corners leave a 0.1 mm ball within 0.05 s: over a window it never settles.
+  EXPECT_FALSE(frozen_after_1_s(Motion::Spinning, 0.02 * 0.005));
+  // In a 1 mm ball its corners stay for 0.46 s: settled, frozen.
+  EXPECT_TRUE(frozen_after_1_s(Motion::Spinning, 0.2 * 0.005));
+}
+
 }  // namespace
 }  // namespace packsim

@@ -73,6 +73,7 @@ freeze_interval = 0.1
 freeze_margin = -1.0
 balance_hold = 4.0
 balance_kick = 0.03
+settle_drift = 0.0002
 friction = "anchored"
 erp = 0.4
 cfm = 0.001
@@ -183,6 +184,7 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(v.freeze_margin_m, -1.0);
   EXPECT_EQ(v.balance_hold_s, 4.0);
   EXPECT_EQ(v.balance_kick_m_per_s, 0.03);
+  EXPECT_EQ(v.settle_drift_m, 0.0002);
   EXPECT_FALSE(v.ccd);
   EXPECT_EQ(v.friction, FrictionModel::Anchored);
   EXPECT_EQ(v.erp, 0.4);
@@ -261,6 +263,7 @@ TEST(ReadScenario, EmptyFileGivesDefaults) {
   EXPECT_EQ(s.solver.precision, Precision::Float);
   EXPECT_TRUE(s.solver.split_impulse);
   EXPECT_FALSE(s.solver.sleep_linear_m_per_s);
+  EXPECT_FALSE(s.solver.settle_drift_m);  // unset: settled by speed
   EXPECT_EQ(s.stop.when, StopWhen::Settled);
   EXPECT_FALSE(s.stop.time_s);
   EXPECT_EQ(s.output.timeseries_interval_s, d.output.timeseries_interval_s);

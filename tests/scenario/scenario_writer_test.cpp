@@ -65,6 +65,7 @@ void expect_same_spec(const ScenarioSpec& a, const ScenarioSpec& b) {
   EXPECT_EQ(a.solver.freeze_margin_m, b.solver.freeze_margin_m);
   EXPECT_EQ(a.solver.balance_hold_s, b.solver.balance_hold_s);
   EXPECT_EQ(a.solver.balance_kick_m_per_s, b.solver.balance_kick_m_per_s);
+  EXPECT_EQ(a.solver.settle_drift_m, b.solver.settle_drift_m);
   EXPECT_EQ(a.solver.freeze_interval_s, b.solver.freeze_interval_s);
   EXPECT_EQ(a.solver.ccd, b.solver.ccd);
   EXPECT_EQ(a.stop.when, b.stop.when);
@@ -129,6 +130,7 @@ TEST(WriteResolvedToml, SphereMixRoundTrips) {
   s.feed.speed_m_per_s = 1e-7;
   s.solver.precision = Precision::Double;
   s.solver.sleep_linear_m_per_s = 0.01;
+  s.solver.settle_drift_m = 0.00025;
   s.stop.when = StopWhen::Time;
   s.stop.time_s = 30;
   s.output.trajectory_interval_s = 0.1;
