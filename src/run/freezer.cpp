@@ -59,16 +59,24 @@ void Freezer::track_settling(const World& world, double t_s) {
   const double settled_after_s = settings_.settle_time_s - 5e-7;
   for (BodyId id : world.dynamic_bodies()) {
     double& since = still_since_s_[size_t(id)];
-    const bool still = !world.is_awake(id) ||
-                       (settings_.settle_drift_m ? still_by_drift(world, id, t_s) : still_by_speed(world, id));
+    const bool awake = world.is_awake(id);
+    // Over a window, a body is always still (its window restarts when it leaves its ball),
+    // and it is moving only as it leaves the ball: one shaking inside it thaws nothing.
+    bool still = !awake, may_move = true;
+    if (awake && settings_.settle_drift_m) {
+      may_move = left_anchor_ball(world, id, t_s);
+      still = true;
+    } else if (awake) {
+      still = still_by_speed(world, id);
+    }
     if (!still) {
       since = kMoving;
     } else if (std::isnan(since)) {
       since = t_s;
     }
-    const bool settled = !world.is_awake(id) || (still && t_s - since >= settled_after_s);
+    const bool settled = !awake || t_s - since >= settled_after_s;
     (settled ? settled_ : unsettled_ids_).push_back(id);
-    if (world.speed2_m2_per_s2(id) > vm2) moving_.push_back(id);
+    if (may_move && world.speed2_m2_per_s2(id) > vm2) moving_.push_back(id);
   }
 }
 
@@ -78,11 +86,12 @@ bool Freezer::still_by_speed(const World& world, BodyId id) const {
   return world.speed2_m2_per_s2(id) < vl2 && world.angular_speed2_rad2_per_s2(id) < wa2;
 }
 
-// A body that leaves the ball around its anchor is anchored again where it is, and its
-// window starts now: so it is always "still", and settled once it stayed in one ball for
-// settle_time. A cube's corners move 2 R sin(angle / 2) = 2 R sqrt(1 - cos^2(angle / 2)) when
-// it turns by `angle` (R: its bounding radius), and must stay within the ball too.
-bool Freezer::still_by_drift(const World& world, BodyId id, double t_s) {
+// A body that leaves the ball around its anchor (or has none yet) is anchored again where it
+// is, and its window starts now; it has settled once it stayed in one ball for settle_time.
+// A cube's corners move 2 R sin(angle / 2) = 2 R sqrt(1 - cos^2(angle / 2)) when it turns by
+// `angle` (R: its bounding radius), and must stay within the ball too. Returns whether the
+// body was anchored again.
+bool Freezer::left_anchor_ball(const World& world, BodyId id, double t_s) {
   const double drift_m = *settings_.settle_drift_m;
   Eigen::Vector3d& at = anchor_m_[size_t(id)];
   const Eigen::Vector3d p = world.position_m(id);
@@ -99,7 +108,7 @@ bool Freezer::still_by_drift(const World& world, BodyId id, double t_s) {
     anchor_orientation_[size_t(id)] = q;
     still_since_s_[size_t(id)] = t_s;
   }
-  return true;
+  return !inside;
 }
 
 // Thawed or kicked: the body must settle again from scratch.

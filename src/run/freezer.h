@@ -46,7 +46,10 @@ struct FreezeSettings {
   // Settling over a window: a body is still while its centre stays within this distance of
   // its anchor (where it was when its window began) and, for a cube, its corners do too;
   // leaving the ball starts a new window there. The speed thresholds are then not used for
-  // settling (they still decide what is moving). Unset: the speed thresholds at every step.
+  // settling, and a body is moving (thaws) only in the step it leaves its ball, if faster
+  // than moving_speed: one shaking in place thaws nothing. Below thaw distance - contact
+  // distance, so that what it thaws as it leaves one ball covers all it could touch before
+  // it leaves the next. Unset: the speed thresholds at every step.
   std::optional<double> settle_drift_m;
   // A frozen body closer than this to a dynamic one (centre to centre) may be touched by it:
   // twice the particles' bounding radius plus contact slack. It must be in Bullet's world.
@@ -92,7 +95,7 @@ class Freezer {
  private:
   void track_settling(const World& world, double t_s);
   bool still_by_speed(const World& world, BodyId id) const;
-  bool still_by_drift(const World& world, BodyId id, double t_s);
+  bool left_anchor_ball(const World& world, BodyId id, double t_s);
   void restart_settling(BodyId id);
   void thaw_near_moving(World& world);
   void recall_near_dynamic(World& world);

@@ -228,6 +228,15 @@ void validate(const ScenarioSpec& spec, Diagnostics& diag) {
   check_materials(c, spec.materials);
   check_feed(c, spec.feed);
   check_solver(c, spec.solver);
+  // A body thaws its frozen neighbours as it leaves its settling ball (run/freezer.h): to
+  // reach all it could touch before it leaves the next one, the ball must fit in the margin
+  // the thaw distance keeps beyond touching.
+  if (const auto& drift = spec.solver.settle_drift_m; drift && *drift > 0) {
+    const double most_m = thaw_distance_m(spec) - particle_size_m(spec.particles);
+    if (!(*drift < most_m)) {
+      c.fail("solver.settle_drift", "must be < solver.thaw_distance - 1 particle size = " + shortest_number(most_m) + " m", *drift);
+    }
+  }
   check_stop(c, spec.stop);
   c.at_least("output.trajectory_interval", spec.output.trajectory_interval_s, 0);
   c.greater("output.timeseries_interval", spec.output.timeseries_interval_s, 0);

@@ -214,15 +214,21 @@ TEST(Freezer, AWedgedSphereFreezesOnceItsKicksAreSpent) {
 
 // Settling over a window (settle_drift_m). A body alone on the floor of a box for 1 s, the
 // freezer judging it after every step:
-//   Hopping:  a sphere kicked up at 3 cm/s every 20 ms. Each hop rises v^2 / 2g = 0.046 mm
+//   Hopping:  a sphere kicked up at 3 cm/s every 20 ms (from 10 ms on). Each hop rises v^2 / 2g = 0.046 mm
 //             and lasts 2v / g = 6 ms, so its speed passes the 15 mm/s settling speed at
 //             every hop, while its centre stays within 0.05 mm of where it rests.
 //   Spinning: a cube turning about the vertical at 0.5 rad/s on a frictionless floor: its
 //             centre stands still, its speeds stay below the thresholds (0 m/s, 0.5 rad/s <
 //             6 rad/s), and its corners (R = 4.3 mm out) move 0.2 mm in 0.1 s.
+// Beside the hopping sphere, a frozen one on the floor 1.05 d away (within thaw distance).
 enum class Motion { Hopping, Spinning };
 
-bool frozen_after_1_s(Motion motion, std::optional<double> settle_drift_m) {
+struct DriftOutcome {
+  bool frozen = false;
+  std::int64_t thaws = 0;
+};
+
+DriftOutcome after_1_s(Motion motion, std::optional<double> settle_drift_m) {
   const PreparedRun run = prepare_run(read_scenario_text(
       "[container]\nkind = \"box\"\nsize = [0.05, 0.05, 0.05]\n"
       "[particles]\ncount = 1\ndiameter = 0.005\n[solver]\nfreeze = true\nsleeping = false\n",
@@ -246,19 +252,29 @@ bool frozen_after_1_s(Motion motion, std::optional<double> settle_drift_m) {
     body.position_m = {0, 0, d / 2};
   }
   const BodyId id = world.add_body(body);
+  if (motion == Motion::Hopping) {
+    BodySpec neighbour = body;
+    neighbour.position_m.x() = 1.05 * d;
+    world.freeze(world.add_body(neighbour));
+  }
   FreezeSettings s;
   s.contact_reach_m = 1.1 * d;
   s.recall_slack_m = 0.25 * d;
   s.settle_drift_m = settle_drift_m;
   Freezer freezer(s);
+  freezer.restore_state(freezer.save_state(), world);  // files the frozen neighbour
   double t = 0;
   for (int step = 0; step < 1000 && !world.is_frozen(id); ++step) {
-    if (motion == Motion::Hopping && step % 20 == 0) world.kick(id, {0, 0, 0.03});
+    if (motion == Motion::Hopping && step % 20 == 10) world.kick(id, {0, 0, 0.03});
     world.step();
     t += run.spec.solver.timestep_s;
     freezer.update(world, t);
   }
-  return world.is_frozen(id);
+  return {world.is_frozen(id), freezer.thaws()};
+}
+
+bool frozen_after_1_s(Motion motion, std::optional<double> settle_drift_m) {
+  return after_1_s(motion, settle_drift_m).frozen;
 }
 
 TEST(Freezer, ASphereHoppingInPlaceSettlesOverAWindowOnly) {
@@ -268,6 +284,15 @@ TEST(Freezer, ASphereHoppingInPlaceSettlesOverAWindowOnly) {
   EXPECT_TRUE(frozen_after_1_s(Motion::Hopping, 0.02 * 0.005));
   // A ball smaller than its hops is left at every hop: never settled.
   EXPECT_FALSE(frozen_after_1_s(Motion::Hopping, 0.004 * 0.005));
+}
+
+TEST(Freezer, ASphereShakingInItsBallThawsNothing) {
+  // By speed, the first hop (30 mm/s > 15 mm/s) thaws the frozen neighbour ...
+  EXPECT_EQ(after_1_s(Motion::Hopping, std::nullopt).thaws, 1);
+  // ... but over a window a body is moving only as it leaves its ball: inside it, never.
+  EXPECT_EQ(after_1_s(Motion::Hopping, 0.02 * 0.005).thaws, 0);
+  // Leaving a smaller ball at its first hop, it thaws the neighbour.
+  EXPECT_EQ(after_1_s(Motion::Hopping, 0.004 * 0.005).thaws, 1);
 }
 
 TEST(Freezer, ACubeTurningInPlaceIsNotSettledOverAWindow) {
