@@ -107,7 +107,7 @@ FreezeSettings freeze_settings(const ScenarioSpec& spec, const Container& contai
   f.settle_linear_m_per_s = spec.solver.sleep_linear_m_per_s.value();
   f.settle_angular_rad_per_s = spec.solver.sleep_angular_rad_per_s.value();
   f.settle_time_s = spec.solver.sleep_time_s;
-  f.settle_drift_m = spec.solver.settle_drift_m;
+  if (spec.solver.settle_drift_m.value_or(0) > 0) f.settle_drift_m = spec.solver.settle_drift_m;  // 0: off
   // Bodies touch at up to twice their bounding radius (cubes: corner to corner), plus
   // Bullet's contact slack; recalls are redone after a move of a quarter size.
   const double size_m = particle_size_m(spec.particles);

@@ -139,7 +139,7 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
                     Key::in("rad/s").unset_means(kDefaultSleepAngularRadPerS, "6 rad/s"));
   v.number("sleep_time", s.sleep_time_s, Key::in("s"));
   v.optional_number("settle_drift", s.settle_drift_m,
-                    Key::in("m").unset_means("settled: below the sleeping speeds for sleep_time"));
+                    Key::in("m").unset_means("off, as 0: settled means below the sleeping speeds for sleep_time"));
   v.boolean("freeze", s.freeze, Key{});
   v.optional_number("freeze_distance", s.freeze_distance_m,
                     Key::in("m").unset_means(kDefaultFreezeDistanceSizes * particle_size_m(particles), "3 particle sizes"));

@@ -84,8 +84,8 @@ struct SolverSpec {
   std::optional<double> sleep_angular_rad_per_s;  // default: 6 rad/s
   double sleep_time_s = 0.1;
   // Freezing judges settling over a window instead (run/freezer.h): a body still within this
-  // distance of where it was sleep_time ago has settled. Unset: below the sleeping speeds at
-  // every step of sleep_time.
+  // distance of where it was sleep_time ago has settled. Unset or 0: below the sleeping
+  // speeds at every step of sleep_time.
   std::optional<double> settle_drift_m;
   // Freezing settled bodies far from any moving one (run/freezer.h).
   bool freeze = false;

@@ -172,7 +172,7 @@ void check_solver(Checker& c, const SolverSpec& s) {
   c.optional_greater("solver.sleep_angular", s.sleep_angular_rad_per_s, 0);
   c.optional_greater("solver.freeze_distance", s.freeze_distance_m, 0);
   c.optional_greater("solver.thaw_distance", s.thaw_distance_m, 0);
-  c.optional_greater("solver.settle_drift", s.settle_drift_m, 0);
+  c.optional_at_least("solver.settle_drift", s.settle_drift_m, 0);
   c.greater("solver.freeze_interval", s.freeze_interval_s, 0);
   c.at_least("solver.balance_hold", s.balance_hold_s, 0);
   c.at_least("solver.balance_kick", s.balance_kick_m_per_s, 0);

@@ -187,7 +187,7 @@ const test::BadInput kValidateBadInputs[] = {
     {"NegativeBalanceHold", "[solver]\nbalance_hold = -2\n", 2, 16, "solver.balance_hold", "solver.balance_hold must be >= 0 s (got -2)"},
     {"NegativeBalanceKick", "[solver]\nbalance_kick = -0.1\n", 2, 16, "solver.balance_kick", "solver.balance_kick must be >= 0 m/s (got -0.1)"},
     {"SettleDriftBeyondTheThawMargin", "[solver]\nsettle_drift = 0.002\n", 2, 16, "solver.settle_drift", "solver.settle_drift must be < solver.thaw_distance - 1 particle size = 0.001 m (got 0.002)"},
-    {"ZeroSettleDrift", "[solver]\nsettle_drift = 0\n", 2, 16, "solver.settle_drift", "solver.settle_drift must be > 0 m (got 0)"},
+    {"NegativeSettleDrift", "[solver]\nsettle_drift = -0.001\n", 2, 16, "solver.settle_drift", "solver.settle_drift must be >= 0 m (got -0.001)"},
     {"InfiniteFreezeMargin", "[solver]\nfreeze_margin = inf\n", 2, 17, "solver.freeze_margin", "solver.freeze_margin must be a finite number (got inf)"},
     // [stop]
     {"StopTime", "[stop]\ntime = 0\n", 2, 8, "stop.time", "stop.time must be > 0 s (got 0)"},
