@@ -90,9 +90,4 @@ SupportMargin horizontal_support(const Eigen::Vector3d& centre_m, const std::vec
   return {-nearest.norm(), away_from(nearest, size, inside.tip_direction)};
 }
 
-double horizontal_support_margin_m(const Eigen::Vector3d& centre_m, const std::vector<Eigen::Vector3d>& contact_points_m,
-                                   double above_tolerance_m) {
-  return horizontal_support(centre_m, contact_points_m, above_tolerance_m).margin_m;
-}
-
 }  // namespace packsim

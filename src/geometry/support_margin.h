@@ -12,14 +12,12 @@
 
 namespace packsim {
 
-// Signed distance (m) from the centre's horizontal projection to the edge of the convex hull
-// of the projected contact points that lie no higher than `above_tolerance_m` over the
-// centre: positive inside, zero on the edge, negative outside (also for fewer than three
-// points: minus the distance to their segment or point). -infinity with no such point.
-double horizontal_support_margin_m(const Eigen::Vector3d& centre_m, const std::vector<Eigen::Vector3d>& contact_points_m,
-                                   double above_tolerance_m);
-
-// The margin and the horizontal direction in which the sphere would tip: out across the
+// margin_m: the signed distance (m) from the centre's horizontal projection to the edge of
+// the convex hull of the projected contact points that lie no higher than
+// `above_tolerance_m` over the centre: positive inside, zero on the edge, negative outside
+// (also for fewer than three points: minus the distance to their segment or point).
+// -infinity with no such point.
+// tip_direction: the horizontal direction in which the sphere would tip: out across the
 // hull's nearest edge when the centre is inside (the side with the missing support), away
 // from the hull when it is outside. On a hull of one or two points with the centre right
 // over it (a sphere on top of another, or on a two-support saddle), every such direction

@@ -62,16 +62,17 @@ void Freezer::track_settling(const World& world, double t_s) {
     const bool awake = world.is_awake(id);
     // Over a window, a body is always still (its window restarts when it leaves its ball),
     // and it is moving only as it leaves the ball: one shaking inside it thaws nothing.
-    bool still = !awake, may_move = true;
+    bool still = !awake, may_move = true, window_restarts = false;
     if (awake && settings_.settle_drift_m) {
-      may_move = left_anchor_ball(world, id, t_s);
+      window_restarts = left_anchor_ball(world, id);
+      may_move = window_restarts;
       still = true;
     } else if (awake) {
       still = still_by_speed(world, id);
     }
     if (!still) {
       since = kMoving;
-    } else if (std::isnan(since)) {
+    } else if (window_restarts || std::isnan(since)) {
       since = t_s;
     }
     const bool settled = !awake || t_s - since >= settled_after_s;
@@ -87,11 +88,11 @@ bool Freezer::still_by_speed(const World& world, BodyId id) const {
 }
 
 // A body that leaves the ball around its anchor (or has none yet) is anchored again where it
-// is, and its window starts now; it has settled once it stayed in one ball for settle_time.
-// A cube's corners move 2 R sin(angle / 2) = 2 R sqrt(1 - cos^2(angle / 2)) when it turns by
-// `angle` (R: its bounding radius), and must stay within the ball too. Returns whether the
-// body was anchored again.
-bool Freezer::left_anchor_ball(const World& world, BodyId id, double t_s) {
+// is, and its window starts now (track_settling restarts its clock); it has settled once it
+// stayed in one ball for settle_time. A cube's corners move 2 R sin(angle / 2) =
+// 2 R sqrt(1 - cos^2(angle / 2)) when it turns by `angle` (R: its bounding radius), and must
+// stay within the ball too. Returns whether the body was anchored again.
+bool Freezer::left_anchor_ball(const World& world, BodyId id) {
   const double drift_m = *settings_.settle_drift_m;
   Eigen::Vector3d& at = anchor_m_[size_t(id)];
   const Eigen::Vector3d p = world.position_m(id);
@@ -106,7 +107,6 @@ bool Freezer::left_anchor_ball(const World& world, BodyId id, double t_s) {
   if (!inside) {
     at = p;
     anchor_orientation_[size_t(id)] = q;
-    still_since_s_[size_t(id)] = t_s;
   }
   return !inside;
 }

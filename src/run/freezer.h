@@ -2,11 +2,12 @@
 // has stayed below the sleeping thresholds (linear and angular) for `settle_time`, or Bullet
 // has put it to sleep. With `settle_drift_m` set, settling is judged over the window
 // instead: settled once the body has stayed within that distance of where it was
-// `settle_time` ago (a jolt that shakes a body in place does not restart its clock). A settled body with no unsettled body within `freeze_distance` is
-// frozen (World::freeze: a static collider that joins no island); a frozen body with a
-// moving body (faster than `moving_speed`) within `thaw_distance` is thawed before the next
-// step. A thawed body starts at rest, so it thaws its own neighbours only once it is set
-// moving: no cascade through a resting pile. A settled sphere that is only balanced (on a
+// `settle_time` ago (a jolt that shakes a body in place does not restart its clock). A
+// settled body with no unsettled body within `freeze_distance` is frozen (World::freeze: a
+// static collider that joins no island); a frozen body with a moving body (faster than
+// `moving_speed`) within `thaw_distance` is thawed before the next step. A thawed body
+// starts at rest, so it thaws its own neighbours only once it is set moving: no cascade
+// through a resting pile. A settled sphere that is only balanced (on a
 // saddle, or held by friction: geometry/support_margin.h) is not frozen where it stands,
 // since nothing could then push it into the pocket beside it (docs/physics.md); it may be
 // kicked over the edge it balances on instead.
@@ -95,7 +96,7 @@ class Freezer {
  private:
   void track_settling(const World& world, double t_s);
   bool still_by_speed(const World& world, BodyId id) const;
-  bool left_anchor_ball(const World& world, BodyId id, double t_s);
+  bool left_anchor_ball(const World& world, BodyId id);
   void restart_settling(BodyId id);
   void thaw_near_moving(World& world);
   void recall_near_dynamic(World& world);

@@ -25,26 +25,26 @@ std::vector<Vector3d> pocket_touches(const Vector3d& centre, bool drop_last) {
 TEST(SupportMargin, FullPocketHoldsTheCentreAQuarterDiameterInside) {
   const Vector3d c(0, 0, 0);
   // The touch points form a square of half-width 1/4 around the centre's projection.
-  EXPECT_NEAR(horizontal_support_margin_m(c, pocket_touches(c, false), 1e-9), 0.25, 1e-12);
+  EXPECT_NEAR(horizontal_support(c, pocket_touches(c, false), 1e-9).margin_m, 0.25, 1e-12);
 }
 
 TEST(SupportMargin, PocketWithAMissingSupportBalancesOnItsDiagonal) {
   const Vector3d c(0, 0, 0);
   // Three supports: the centre lies on the hypotenuse of their triangle (a saddle).
-  EXPECT_NEAR(horizontal_support_margin_m(c, pocket_touches(c, true), 1e-9), 0.0, 1e-12);
+  EXPECT_NEAR(horizontal_support(c, pocket_touches(c, true), 1e-9).margin_m, 0.0, 1e-12);
   // Moved by (0.01, -0.01) towards the missing support, it is outside by its distance to the
   // hypotenuse x = y: 0.02 / sqrt(2).
   const Vector3d off(0.01, -0.01, 0);
   std::vector<Vector3d> touches = pocket_touches(c, true);
-  EXPECT_NEAR(horizontal_support_margin_m(off, touches, 1e-9), -0.01 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(horizontal_support(off, touches, 1e-9).margin_m, -0.01 * std::sqrt(2.0), 1e-12);
 }
 
 TEST(SupportMargin, TwoSupportsAreASaddleAndOneIsOutside) {
   const Vector3d c(0, 0, 0);
   const std::vector<Vector3d> two = {{0.3, 0, -0.3}, {-0.3, 0, -0.3}};
-  EXPECT_NEAR(horizontal_support_margin_m(c, two, 1e-9), 0.0, 1e-12);
-  EXPECT_NEAR(horizontal_support_margin_m(Vector3d(0, 0.1, 0), two, 1e-9), -0.1, 1e-12);
-  EXPECT_NEAR(horizontal_support_margin_m(c, {{0.2, 0, -0.4}}, 1e-9), -0.2, 1e-12);
+  EXPECT_NEAR(horizontal_support(c, two, 1e-9).margin_m, 0.0, 1e-12);
+  EXPECT_NEAR(horizontal_support(Vector3d(0, 0.1, 0), two, 1e-9).margin_m, -0.1, 1e-12);
+  EXPECT_NEAR(horizontal_support(c, {{0.2, 0, -0.4}}, 1e-9).margin_m, -0.2, 1e-12);
 }
 
 TEST(SupportMargin, TouchesAboveTheCentreDoNotSupport) {
@@ -52,11 +52,11 @@ TEST(SupportMargin, TouchesAboveTheCentreDoNotSupport) {
   std::vector<Vector3d> touches = pocket_touches(c, true);
   // A neighbour pressing from above, on the missing side, does not close the hull...
   touches.push_back({0.25, -0.25, 0.3});
-  EXPECT_NEAR(horizontal_support_margin_m(c, touches, 1e-3), 0.0, 1e-12);
+  EXPECT_NEAR(horizontal_support(c, touches, 1e-3).margin_m, 0.0, 1e-12);
   // ... but a side touch at the centre's height (a vertical wall) does.
   touches.push_back({0.5, -0.5, 0.0});
-  EXPECT_GT(horizontal_support_margin_m(c, touches, 1e-3), 0.1);
-  EXPECT_EQ(horizontal_support_margin_m(c, {{0, 0, 1}}, 1e-3), -std::numeric_limits<double>::infinity());
+  EXPECT_GT(horizontal_support(c, touches, 1e-3).margin_m, 0.1);
+  EXPECT_EQ(horizontal_support(c, {{0, 0, 1}}, 1e-3).margin_m, -std::numeric_limits<double>::infinity());
 }
 
 TEST(SupportMargin, TipsOverThePocketsMissingSupport) {
