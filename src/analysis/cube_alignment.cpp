@@ -413,11 +413,11 @@ CubeAlignment analyze_cube_alignment(const Snapshot& packing, double edge_m,
 
   // Positions against the container's lattice, or the grain's own simple-cubic lattice.
   if (lattice) {
-    const LatticeFit fit = fit_lattice(centres_m, *lattice);
+    out.lattice_fit = fit_lattice(centres_m, *lattice);
     out.node_distance_edge.resize(n);
     for (int i = 0; i < n; ++i)
-      out.node_distance_edge[i] = fit.node_distance_d[i] * lattice->spacing_m / edge_m;
-    out.vacancies = fit.vacancies;
+      out.node_distance_edge[i] = out.lattice_fit.node_distance_d[i] * lattice->spacing_m / edge_m;
+    out.vacancies = out.lattice_fit.vacancies;
   } else {
     out.node_distance_edge = anchored_node_distances_edge(centres_m, aligned, out.reference_frame, edge_m);
   }

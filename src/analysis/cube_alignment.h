@@ -94,6 +94,9 @@ struct CubeAlignment {
   // Added for dump columns: per cube, distance to the nearest lattice node in edges (every
   // cube, aligned or not).
   std::vector<double> node_distance_edge;
+  // With a lattice: the fit of the cube centres to it (default occupation tolerance), which
+  // the vacancy list reads. Empty without one.
+  LatticeFit lattice_fit;
   Eigen::Vector3d cubatic_director{0, 0, 1};  // the n that maximises P4
 };
 

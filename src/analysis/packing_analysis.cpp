@@ -100,6 +100,7 @@ void analyze_spheres(PackingAnalysis& a, const Snapshot& s, const ScenarioSpec& 
     a.has_lattice = true;
     a.node_distance_d = fit->node_distance_d;
     a.vacancies = fit->vacancies;
+    a.vacancy_list = describe_vacancies(s.particles, *lattice, *fit, kOccupyToleranceD);
     a.defect_percent = fit->defect_percent;
     a.complete_layers = fit->complete_layers;
     a.top_layer = fit->top_layer;
@@ -171,6 +172,7 @@ void analyze_cubes(PackingAnalysis& a, const Snapshot& s, const ScenarioSpec& sp
   a.aligned_fraction_10deg = c.aligned_fraction_10deg;
   a.on_node_fraction = c.on_node_fraction;
   a.vacancies = c.vacancies;
+  if (lattice) a.vacancy_list = describe_vacancies(s.particles, *lattice, c.lattice_fit, kOccupyToleranceD);
   a.defect_percent = a.particles > 0 ? 100.0 * c.vacancies / a.particles : 0.0;
   a.cubatic_p4 = c.cubatic_p4;
   a.frame_was_found = c.frame_was_found;

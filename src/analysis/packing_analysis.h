@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/structure_types.h"
+#include "analysis/vacancy_list.h"
 #include "geometry/container.h"
 #include "io/lammps_dump.h"
 #include "io/snapshot.h"
@@ -65,6 +66,7 @@ struct PackingAnalysis {
   // Lattice (containers with a known ideal lattice).
   bool has_lattice = false;
   int vacancies = 0;
+  std::vector<VacancyRecord> vacancy_list;  // one per vacancy (vacancies.csv)
   double defect_percent = 0;
   int complete_layers = 0, top_layer = 0;
   double within_0_05 = 0, within_0_15 = 0;

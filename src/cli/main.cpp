@@ -100,7 +100,10 @@ int main(int argc, char** argv) {
   analyze->add_option("--set", analyze_sets, "Override a scenario key, as for run");
   analyze->add_option("--json", analyze_options.json_out, "Also write the analysis object to this file");
   analyze->add_option("--dump", analyze_options.dump_out, "Write the frame with per-particle labels for OVITO");
-  analyze->add_flag("--force", analyze_options.force, "Replace existing --json / --dump files");
+  analyze->add_option("--vacancies", analyze_options.vacancies_out,
+                      "Write one CSV row per vacancy: its node, layer, position, and the ids of the particles "
+                      "covering it and around it");
+  analyze->add_flag("--force", analyze_options.force, "Replace existing --json / --dump / --vacancies files");
   packsim::SweepOptions sweep_options;
   sweep_options.jobs = std::max(1, int(std::thread::hardware_concurrency()));
   std::string sweep_input;

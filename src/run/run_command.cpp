@@ -100,7 +100,13 @@ int analyze_command(const AnalyzeOptions& options, ScenarioSpec spec) {
   const Snapshot packing = read_last_frame(options.dump_path);
   check_writable(options.json_out, options.force, "--json");
   check_writable(options.dump_out, options.force, "--dump");
+  check_writable(options.vacancies_out, options.force, "--vacancies");
   const PackingAnalysis analysis = analyze_packing(packing, run.spec, run.container);
+  if (options.vacancies_out && !analysis.has_lattice) {
+    bad_input("--vacancies", "--vacancies",
+              "--vacancies: container '" + run.container.kind() + "' with " + to_string(run.spec.particles.shape) +
+                  "s has no ideal lattice to find vacancies in (spheres in tetra1..tetra5, cubes in the corner)");
+  }
   const std::string json = analysis_json(analysis).dump(2) + "\n";
   std::fputs(json.c_str(), stdout);
   if (options.json_out) write_file_atomically(*options.json_out, json);
@@ -109,6 +115,7 @@ int analyze_command(const AnalyzeOptions& options, ScenarioSpec spec) {
     write_lammps_frame(dump, packing, analysis_columns(analysis));
     write_file_atomically(*options.dump_out, dump.str());
   }
+  if (options.vacancies_out) write_file_atomically(*options.vacancies_out, vacancies_csv(analysis.vacancy_list));
   return kExitOk;
 }
 
@@ -203,8 +210,9 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
               result.particles, run.spec.particles.count, result.simulated_s, result.skipped_s,
               static_cast<long long>(result.steps), info.wall_seconds, to_string(result.status));
   print_analysis_line(analysis);
-  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s%s%s%s%s\n", dir.c_str(),
+  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s%s%s%s%s%s\n", dir.c_str(),
               analysis.spheres ? " fcc_vs_height.csv" : "", analysis.hsp ? " efficiency.csv" : "",
+              analysis.has_lattice ? " vacancies.csv" : "",
               alignment ? " alignment.csv dice_alignment.csv healing.csv" : "",
               run.spec.output.trajectory_interval_s > 0 ? " trajectory.dump" : "",
               extension ? extension->files().c_str() : "");

@@ -96,6 +96,7 @@ void RunWriter::finish(const RunResult& result, const RunInfo& info, const Packi
   write_file_atomically(dir_ + "/packing.dump", dump.str());
   if (analysis.spheres) write_file_atomically(dir_ + "/fcc_vs_height.csv", fcc_vs_height_csv(analysis));
   if (analysis.hsp) write_file_atomically(dir_ + "/efficiency.csv", efficiency_csv(analysis));
+  if (analysis.has_lattice) write_file_atomically(dir_ + "/vacancies.csv", vacancies_csv(analysis.vacancy_list));
   nlohmann::json summary = make_summary(spec_, result, info);
   summary["analysis"] = analysis_json(analysis);
   for (const auto& [name, section] : info.extra_sections.items()) summary[name] = section;

@@ -520,6 +520,8 @@ TEST(CubeAlignment, ContainerLatticeGivesNodesAndVacancies) {
   const CubeAlignment a = analyze_cube_alignment(s, kEdge, Quaterniond::Identity(), &lattice);
   ASSERT_EQ(s.particles.size(), 122u);
   EXPECT_EQ(a.vacancies, 3);
+  // The fit the vacancy list reads names exactly the removed nodes.
+  EXPECT_EQ(std::set<int>(a.lattice_fit.vacant_nodes.begin(), a.lattice_fit.vacant_nodes.end()), removed);
   EXPECT_NEAR(a.aligned_fraction_10deg, 120.0 / 122, 1e-12);
   EXPECT_NEAR(a.on_node_fraction, 118.0 / 122, 1e-12);
   for (size_t i = 0; i < node_of.size(); ++i)

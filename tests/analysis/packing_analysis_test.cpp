@@ -94,9 +94,18 @@ TEST(PackingAnalysis, RemovedInteriorSpheresAreExactlyTheVacancies) {
     }
   }
   ASSERT_EQ(remove.size(), 3u);
+  std::vector<Eigen::Vector3d> removed_m;
+  for (size_t i : remove) removed_m.push_back(c[i]);
   for (auto it = remove.rbegin(); it != remove.rend(); ++it) c.erase(c.begin() + long(*it));
   const PackingAnalysis a = analyze_packing(spheres_at(c), spec, container);
   EXPECT_EQ(a.vacancies, 3);
+  ASSERT_EQ(a.vacancy_list.size(), 3u);  // vacancies.csv: one row per vacancy, at the removed nodes
+  for (const VacancyRecord& v : a.vacancy_list) {
+    EXPECT_EQ(v.shell_ids.size(), 12u);
+    double nearest_removed_m = 1;
+    for (const Eigen::Vector3d& r : removed_m) nearest_removed_m = std::min(nearest_removed_m, (r - v.node_m).norm());
+    EXPECT_LT(nearest_removed_m, 1e-9 * kD);
+  }
   EXPECT_NEAR(a.defect_percent, 300.0 / double(c.size()), 1e-12);
   EXPECT_LT(a.interior_fcc_fraction, 1.0);  // the vacancies' neighbours lose their FCC shell
 }

@@ -7,11 +7,13 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "geometry/hsp_lattice.h"
 #include "io/lammps_dump.h"
 #include "support/test_support.h"
 
@@ -361,6 +363,65 @@ INSTANTIATE_TEST_SUITE_P(
                               "unexpected end of file"},
                       BadDump{"not_a_dump", "hello\n", "ITEM: TIMESTEP"}),
     [](const ::testing::TestParamInfo<BadDump>& info) { return info.param.name; });
+
+// A crystal of 5 HSP layers with one sphere of layer 3 taken out, as a dump.
+std::string crystal_with_one_hole_dump(Eigen::Vector3d* hole_m) {
+  Snapshot s;
+  const std::vector<LatticeNode> nodes = hsp_fcc_nodes(0.005, 5);
+  const int hole = 1 + 3 + 2;  // nodes are by layer (1, 3, 6, ...): the third node of layer 3
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    if (int(i) == hole) {
+      *hole_m = nodes[i].position_m;
+      continue;
+    }
+    ParticleRecord p;
+    p.id = int(i) + 1;
+    p.position_m = nodes[i].position_m;
+    p.radius_m = 0.0025;
+    s.particles.push_back(p);
+  }
+  std::ostringstream out;
+  write_lammps_frame(out, s);
+  return out.str();
+}
+
+TEST(CliAnalyze, VacanciesListsEachHoleOnceAndRefusesWhatItCannotDo) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  Eigen::Vector3d hole_m;
+  write_text(dir.file("holed.dump"), crystal_with_one_hole_dump(&hole_m));
+  const std::string analyze = "analyze " + dir.file("holed.dump") + " --scenario " + dir.file("s.toml");
+  const CommandResult r = run_packsim(analyze + " --vacancies " + dir.file("v.csv"));
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(r.output)["vacancies"], 1);
+  std::istringstream csv(read_text(dir.file("v.csv")));
+  std::string header, row, extra;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_FALSE(std::getline(csv, extra));
+  EXPECT_EQ(header, "node,layer,x_m,y_m,z_m,covering_ids,nearest_id,nearest_distance_d,shell_ids");
+  std::vector<std::string> fields;
+  std::stringstream split(row);
+  for (std::string f; std::getline(split, f, ',');) fields.push_back(f);
+  ASSERT_EQ(fields.size(), 9u) << row;
+  EXPECT_EQ(fields[1], "3");
+  const Eigen::Vector3d node_m(std::stod(fields[2]), std::stod(fields[3]), std::stod(fields[4]));
+  EXPECT_LT((node_m - hole_m).norm(), 1e-9);
+  EXPECT_NEAR(std::stod(fields[7]), 1.0, 1e-6);  // the nearest spheres are its neighbours, at 1 d
+  // An existing file is kept without --force, and replaced with it.
+  const std::string before = read_text(dir.file("v.csv"));
+  write_text(dir.file("v.csv"), "mine\n");
+  EXPECT_EQ(run_packsim(analyze + " --vacancies " + dir.file("v.csv")).exit_status, 2);
+  EXPECT_EQ(read_text(dir.file("v.csv")), "mine\n");
+  EXPECT_EQ(run_packsim(analyze + " --vacancies " + dir.file("v.csv") + " --force").exit_status, 0);
+  EXPECT_EQ(read_text(dir.file("v.csv")), before);
+  // A box has no ideal lattice: one clear message, exit 2, nothing written.
+  const CommandResult box = run_packsim(analyze + " --set container.kind=box --set container.size=[0.06,0.06,0.06]" +
+                                        " --vacancies " + dir.file("box.csv"));
+  EXPECT_EQ(box.exit_status, 2) << box.output;
+  EXPECT_NE(box.output.find("no ideal lattice"), std::string::npos) << box.output;
+  EXPECT_FALSE(file_exists(dir.file("box.csv")));
+}
 
 TEST(CliAnalyze, MissingDumpIsBadInput) {
   TempDir dir;
