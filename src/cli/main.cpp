@@ -95,6 +95,8 @@ int main(int argc, char** argv) {
   CLI::App* analyze = app.add_subcommand(
       "analyze", "Structure analysis of a packing (a-CNA, lattice defects, packing efficiency, Voronoi, E_g).");
   analyze->add_option("packing", analyze_options.dump_path, "LAMMPS dump (its last frame is analysed)")->required();
+  analyze->add_option("--frame", analyze_options.frame,
+                      "Analyse this frame instead, numbered from 0 as OVITO does (e.g. of a trajectory.dump)");
   analyze->add_option("--scenario", analyze_scenario, "The scenario that made it (container and particles)")
       ->required();
   analyze->add_option("--set", analyze_sets, "Override a scenario key, as for run");

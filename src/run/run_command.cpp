@@ -60,7 +60,8 @@ void print_analysis_line(const PackingAnalysis& a) {
   throw InputError{d};
 }
 
-Snapshot read_last_frame(const std::string& path) {
+// Frame `frame` (0-based; the last one when unset) of the dump at `path`.
+Snapshot read_frame(const std::string& path, std::optional<int> frame) {
   std::ifstream in(path, std::ios::binary);
   if (!in) bad_input(path, "", "cannot read packing '" + path + "'");
   std::vector<DumpFrame> frames;
@@ -82,7 +83,13 @@ Snapshot read_last_frame(const std::string& path) {
     d.error_sentence(where, "", sentence);
     throw InputError{d};
   }
-  Snapshot s = std::move(frames.back().snapshot);
+  const int count = int(frames.size());
+  if (frame && (*frame < 0 || *frame >= count)) {
+    bad_input("--frame", "--frame",
+              "--frame " + std::to_string(*frame) + ": '" + path + "' has " + std::to_string(count) + " frame" +
+                  (count == 1 ? "" : "s") + ", numbered 0 to " + std::to_string(count - 1));
+  }
+  Snapshot s = std::move(frames[size_t(frame ? *frame : count - 1)].snapshot);
   if (s.particles.empty()) bad_input(path, "", path + ": the packing has zero particles: nothing to analyse");
   return s;
 }
@@ -97,7 +104,7 @@ void check_writable(const std::optional<std::string>& path, bool force, const ch
 
 int analyze_command(const AnalyzeOptions& options, ScenarioSpec spec) {
   const PreparedRun run = prepare_run(std::move(spec));
-  const Snapshot packing = read_last_frame(options.dump_path);
+  const Snapshot packing = read_frame(options.dump_path, options.frame);
   check_writable(options.json_out, options.force, "--json");
   check_writable(options.dump_out, options.force, "--dump");
   check_writable(options.vacancies_out, options.force, "--vacancies");

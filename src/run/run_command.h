@@ -52,7 +52,8 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
 int validate_command(ScenarioSpec spec);
 
 struct AnalyzeOptions {
-  std::string dump_path;                // LAMMPS dump; its last frame is analysed
+  std::string dump_path;                // LAMMPS dump
+  std::optional<int> frame;             // which frame of it, from 0; unset: the last
   std::optional<std::string> json_out;  // also write the analysis object here
   std::optional<std::string> dump_out;  // write the frame with the per-particle labels here
   std::optional<std::string> vacancies_out;  // write vacancies.csv (one row per vacancy) here

@@ -423,6 +423,37 @@ TEST(CliAnalyze, VacanciesListsEachHoleOnceAndRefusesWhatItCannotDo) {
   EXPECT_FALSE(file_exists(dir.file("box.csv")));
 }
 
+TEST(CliAnalyze, FrameChoosesWhichFrameOfADumpIsAnalysed) {
+  // A trajectory whose frame 0 is the whole crystal and frame 1 the crystal with a hole.
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  Eigen::Vector3d hole_m;
+  const std::string holed = crystal_with_one_hole_dump(&hole_m);
+  Snapshot whole;
+  for (const LatticeNode& n : hsp_fcc_nodes(0.005, 5)) {
+    ParticleRecord p;
+    p.id = int(whole.particles.size()) + 1;
+    p.position_m = n.position_m;
+    p.radius_m = 0.0025;
+    whole.particles.push_back(p);
+  }
+  std::ostringstream first;
+  write_lammps_frame(first, whole);
+  write_text(dir.file("trajectory.dump"), first.str() + holed);
+  const std::string analyze = "analyze " + dir.file("trajectory.dump") + " --scenario " + dir.file("s.toml");
+  auto vacancies = [&](const std::string& extra) {
+    const CommandResult r = run_packsim(analyze + extra);
+    EXPECT_EQ(r.exit_status, 0) << r.output;
+    return nlohmann::json::parse(r.output)["vacancies"].get<int>();
+  };
+  EXPECT_EQ(vacancies(""), 1);  // the last frame by default
+  EXPECT_EQ(vacancies(" --frame 1"), 1);
+  EXPECT_EQ(vacancies(" --frame 0"), 0);
+  const CommandResult beyond = run_packsim(analyze + " --frame 2");
+  EXPECT_EQ(beyond.exit_status, 2);
+  EXPECT_NE(beyond.output.find("has 2 frames, numbered 0 to 1"), std::string::npos) << beyond.output;
+}
+
 TEST(CliAnalyze, MissingDumpIsBadInput) {
   TempDir dir;
   write_text(dir.file("s.toml"), kSmall);
