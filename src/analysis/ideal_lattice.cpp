@@ -276,7 +276,7 @@ LatticeFit fit_lattice(const std::vector<Eigen::Vector3d>& positions_m, const Id
   const PointCloud cloud{lattice.nodes_m};
   NodeTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
-  std::vector<char> occupied(n_nodes, 0);
+  fit.occupant.assign(n_nodes, -1);
   int within_0_05 = 0, within_0_15 = 0;
   for (size_t i = 0; i < n_particles; ++i) {
     std::uint32_t node = 0;
@@ -288,7 +288,7 @@ LatticeFit fit_lattice(const std::vector<Eigen::Vector3d>& positions_m, const Id
     if (dist_d <= 0.05) ++within_0_05;
     if (dist_d <= 0.15) ++within_0_15;
     if (dist_d <= occupy_tolerance_d) {
-      occupied[node] = 1;
+      if (fit.occupant[node] < 0) fit.occupant[node] = static_cast<int>(i);
       fit.top_layer = std::max(fit.top_layer, lattice.layer[node]);
     }
   }
@@ -298,7 +298,7 @@ LatticeFit fit_lattice(const std::vector<Eigen::Vector3d>& positions_m, const Id
   // Complete layers: count occupied nodes per layer, then the full ones from layer 1 up.
   std::vector<int> filled(lattice.layer_size.size(), 0);
   for (size_t j = 0; j < n_nodes; ++j)
-    if (occupied[j]) ++filled[static_cast<size_t>(lattice.layer[j] - 1)];
+    if (fit.occupant[j] >= 0) ++filled[static_cast<size_t>(lattice.layer[j] - 1)];
   while (fit.complete_layers < static_cast<int>(filled.size()) &&
          filled[static_cast<size_t>(fit.complete_layers)] ==
              lattice.layer_size[static_cast<size_t>(fit.complete_layers)])
@@ -306,9 +306,9 @@ LatticeFit fit_lattice(const std::vector<Eigen::Vector3d>& positions_m, const Id
 
   // Vacancies: empty nodes below the top layer that a particle above covers.
   for (size_t j = 0; j < n_nodes; ++j) {
-    if (occupied[j] || lattice.layer[j] >= fit.top_layer) continue;
+    if (fit.occupant[j] >= 0 || lattice.layer[j] >= fit.top_layer) continue;
     const std::vector<int>& cover = lattice.above[j];
-    if (std::any_of(cover.begin(), cover.end(), [&](int a) { return occupied[static_cast<size_t>(a)] != 0; }))
+    if (std::any_of(cover.begin(), cover.end(), [&](int a) { return fit.occupant[static_cast<size_t>(a)] >= 0; }))
       fit.vacant_nodes.push_back(static_cast<int>(j));
   }
   fit.vacancies = static_cast<int>(fit.vacant_nodes.size());

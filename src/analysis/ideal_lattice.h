@@ -44,6 +44,9 @@ std::optional<IdealLattice> ideal_lattice(const ContainerSpec& container, Partic
 
 struct LatticeFit {
   std::vector<int> nearest_node;      // per particle
+  // Per node: the index of the particle occupying it (the first one when two do), -1 if
+  // it is empty.
+  std::vector<int> occupant;
   std::vector<double> node_distance_d;  // per particle, distance to nearest node / spacing
   double fraction_within_0_05d = 0;  // of all particles, distance <= 0.05 spacing
   double fraction_within_0_15d = 0;

@@ -55,15 +55,11 @@ std::vector<bool> interior_mask(const std::vector<Eigen::Vector3d>& c, const std
                                 const std::optional<IdealLattice>& lattice, const LatticeFit* fit, double size_m) {
   std::vector<bool> interior(c.size(), false);
   if (lattice && fit) {
-    std::vector<bool> occupied(lattice->nodes_m.size(), false);
-    for (size_t i = 0; i < c.size(); ++i) {
-      if (fit->nearest_node[i] >= 0 && fit->node_distance_d[i] <= kOccupyToleranceD) occupied[fit->nearest_node[i]] = true;
-    }
     for (size_t i = 0; i < c.size(); ++i) {
       const int node = fit->nearest_node[i];
       if (wall[i] || node < 0 || lattice->above[node].empty()) continue;
       interior[i] = std::all_of(lattice->above[node].begin(), lattice->above[node].end(),
-                                [&](int a) { return bool(occupied[a]); });
+                                [&](int a) { return fit->occupant[a] >= 0; });
     }
     return interior;
   }
@@ -100,7 +96,7 @@ void analyze_spheres(PackingAnalysis& a, const Snapshot& s, const ScenarioSpec& 
     a.has_lattice = true;
     a.node_distance_d = fit->node_distance_d;
     a.vacancies = fit->vacancies;
-    a.vacancy_list = describe_vacancies(s.particles, *lattice, *fit, kOccupyToleranceD);
+    a.vacancy_list = describe_vacancies(s.particles, *lattice, *fit);
     a.defect_percent = fit->defect_percent;
     a.complete_layers = fit->complete_layers;
     a.top_layer = fit->top_layer;
@@ -172,7 +168,7 @@ void analyze_cubes(PackingAnalysis& a, const Snapshot& s, const ScenarioSpec& sp
   a.aligned_fraction_10deg = c.aligned_fraction_10deg;
   a.on_node_fraction = c.on_node_fraction;
   a.vacancies = c.vacancies;
-  if (lattice) a.vacancy_list = describe_vacancies(s.particles, *lattice, c.lattice_fit, kOccupyToleranceD);
+  if (lattice) a.vacancy_list = describe_vacancies(s.particles, *lattice, c.lattice_fit);
   a.defect_percent = a.particles > 0 ? 100.0 * c.vacancies / a.particles : 0.0;
   a.cubatic_p4 = c.cubatic_p4;
   a.frame_was_found = c.frame_was_found;

@@ -22,17 +22,7 @@ std::string joined(const std::vector<int>& ids) {
 }  // namespace
 
 std::vector<VacancyRecord> describe_vacancies(const std::vector<ParticleRecord>& particles,
-                                              const IdealLattice& lattice, const LatticeFit& fit,
-                                              double occupy_tolerance_d) {
-  // The particle occupying each node: the lowest id wins when two share one.
-  std::vector<int> occupant(lattice.nodes_m.size(), 0);
-  for (size_t i = 0; i < particles.size(); ++i) {
-    const int node = fit.nearest_node[i];
-    if (node < 0 || fit.node_distance_d[i] > occupy_tolerance_d) continue;
-    int& slot = occupant[size_t(node)];
-    if (slot == 0 || particles[i].id < slot) slot = particles[i].id;
-  }
-
+                                              const IdealLattice& lattice, const LatticeFit& fit) {
   const double shell_m = kShellRadiusSpacings * lattice.spacing_m;
   std::vector<VacancyRecord> out;
   out.reserve(fit.vacant_nodes.size());
@@ -42,7 +32,8 @@ std::vector<VacancyRecord> describe_vacancies(const std::vector<ParticleRecord>&
     v.layer = lattice.layer[size_t(node)];
     v.node_m = lattice.nodes_m[size_t(node)];
     for (int above : lattice.above[size_t(node)]) {
-      if (occupant[size_t(above)] != 0) v.covering_ids.push_back(occupant[size_t(above)]);
+      const int occupant = fit.occupant[size_t(above)];
+      if (occupant >= 0) v.covering_ids.push_back(particles[size_t(occupant)].id);
     }
     std::sort(v.covering_ids.begin(), v.covering_ids.end());
 

@@ -18,8 +18,8 @@ struct VacancyRecord {
   int node = 0;   // index into IdealLattice::nodes_m
   int layer = 0;  // 1-based horizontal layer of the node
   Eigen::Vector3d node_m{0, 0, 0};
-  // Ids of the particles on the covering nodes (IdealLattice::above), ascending: what makes
-  // the hole a vacancy.
+  // Ids of the particles on the covering nodes (IdealLattice::above; LatticeFit::occupant),
+  // ascending: what makes the hole a vacancy.
   std::vector<int> covering_ids;
   // The particle whose centre is nearest the node, and how far (spacings). Above the
   // occupation tolerance by definition; well below 1 it is a particle pushed off this node
@@ -36,11 +36,10 @@ struct VacancyRecord {
 constexpr double kShellRadiusSpacings = 1.2;
 
 // One record per entry of fit.vacant_nodes, in that order (by layer, then x, then y).
-// `fit` must come from fit_lattice on the centres of `particles`, in the same order, with
-// occupy_tolerance_d. O(vacancies x particles).
+// `fit` must come from fit_lattice on the centres of `particles`, in the same order.
+// O(vacancies x particles).
 std::vector<VacancyRecord> describe_vacancies(const std::vector<ParticleRecord>& particles,
-                                              const IdealLattice& lattice, const LatticeFit& fit,
-                                              double occupy_tolerance_d);
+                                              const IdealLattice& lattice, const LatticeFit& fit);
 
 // vacancies.csv: node,layer,x_m,y_m,z_m,covering_ids,nearest_id,nearest_distance_d,shell_ids;
 // the id lists are space-separated within their field. With no vacancies, the header alone.

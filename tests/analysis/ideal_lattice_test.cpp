@@ -386,6 +386,7 @@ TEST(FitLattice, IdealHspPackingIsPerfect) {
   for (size_t i = 0; i < packing.size(); ++i) {
     EXPECT_LT(fit.node_distance_d[i], 1e-12);
     EXPECT_EQ(fit.nearest_node[i], node_at(lattice, packing[i]));
+    EXPECT_EQ(fit.occupant[size_t(fit.nearest_node[i])], int(i));
   }
   EXPECT_EQ(fit.vacancies, 0);
   EXPECT_TRUE(fit.vacant_nodes.empty());
@@ -526,6 +527,7 @@ TEST(FitLattice, ParticleDisplacedByHalfADiameterLeavesAVacancy) {
   EXPECT_NEAR(fit.node_distance_d[moved], 0.5, 1e-12);
   EXPECT_EQ(fit.vacancies, 1);
   EXPECT_EQ(fit.vacant_nodes, std::vector<int>{node});
+  EXPECT_EQ(fit.occupant[size_t(node)], -1);  // the lifted sphere is too far to occupy it
   EXPECT_EQ(fit.complete_layers, 4);
   EXPECT_NEAR(fit.fraction_within_0_15d, (packing.size() - 1.0) / packing.size(), 1e-15);
 }

@@ -79,7 +79,7 @@ TEST(VacancyList, AHoleInTheCrystalIsNamedWithItsCoverAndItsShell) {
 
   const LatticeFit fit = fit_lattice(centres(crystal), lattice, 0.15);
   ASSERT_EQ(fit.vacancies, 1);
-  const std::vector<VacancyRecord> list = describe_vacancies(crystal, lattice, fit, 0.15);
+  const std::vector<VacancyRecord> list = describe_vacancies(crystal, lattice, fit);
   ASSERT_EQ(list.size(), 1u);
   const VacancyRecord& v = list[0];
   EXPECT_EQ(v.node, fit.vacant_nodes[0]);
@@ -102,7 +102,7 @@ TEST(VacancyList, AParticlePushedOffItsNodeIsTheNearestAndListedFirst) {
   ASSERT_LT(moved, crystal.size());
   crystal[moved].position_m.z() += 0.4 * kD;
   const LatticeFit fit = fit_lattice(centres(crystal), lattice, 0.15);
-  const std::vector<VacancyRecord> list = describe_vacancies(crystal, lattice, fit, 0.15);
+  const std::vector<VacancyRecord> list = describe_vacancies(crystal, lattice, fit);
   ASSERT_EQ(list.size(), 1u);
   EXPECT_EQ(list[0].nearest_id, crystal[moved].id);
   EXPECT_NEAR(list[0].nearest_distance_d, 0.4, 1e-12);
@@ -116,7 +116,7 @@ TEST(VacancyList, APerfectCrystalHasNone) {
   const IdealLattice lattice = hsp_lattice();
   const std::vector<ParticleRecord> crystal = hsp_crystal();
   const LatticeFit fit = fit_lattice(centres(crystal), lattice, 0.15);
-  EXPECT_TRUE(describe_vacancies(crystal, lattice, fit, 0.15).empty());
+  EXPECT_TRUE(describe_vacancies(crystal, lattice, fit).empty());
   EXPECT_EQ(vacancies_csv({}), "node,layer,x_m,y_m,z_m,covering_ids,nearest_id,nearest_distance_d,shell_ids\n");
 }
 
