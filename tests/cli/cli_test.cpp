@@ -364,13 +364,14 @@ INSTANTIATE_TEST_SUITE_P(
                       BadDump{"not_a_dump", "hello\n", "ITEM: TIMESTEP"}),
     [](const ::testing::TestParamInfo<BadDump>& info) { return info.param.name; });
 
-// A crystal of 5 HSP layers with one sphere of layer 3 taken out, as a dump.
-std::string crystal_with_one_hole_dump(Eigen::Vector3d* hole_m) {
+// A crystal of 5 HSP layers as a dump; with a hole, the third node of layer 3 is left out
+// (nodes are by layer: 1, 3, 6, ...) and *hole_m is where it was.
+std::string crystal_dump(Eigen::Vector3d* hole_m = nullptr) {
+  const int hole = 1 + 3 + 2;
   Snapshot s;
   const std::vector<LatticeNode> nodes = hsp_fcc_nodes(0.005, 5);
-  const int hole = 1 + 3 + 2;  // nodes are by layer (1, 3, 6, ...): the third node of layer 3
   for (size_t i = 0; i < nodes.size(); ++i) {
-    if (int(i) == hole) {
+    if (hole_m && int(i) == hole) {
       *hole_m = nodes[i].position_m;
       continue;
     }
@@ -389,7 +390,7 @@ TEST(CliAnalyze, VacanciesListsEachHoleOnceAndRefusesWhatItCannotDo) {
   TempDir dir;
   write_text(dir.file("s.toml"), kSmall);
   Eigen::Vector3d hole_m;
-  write_text(dir.file("holed.dump"), crystal_with_one_hole_dump(&hole_m));
+  write_text(dir.file("holed.dump"), crystal_dump(&hole_m));
   const std::string analyze = "analyze " + dir.file("holed.dump") + " --scenario " + dir.file("s.toml");
   const CommandResult r = run_packsim(analyze + " --vacancies " + dir.file("v.csv"));
   ASSERT_EQ(r.exit_status, 0) << r.output;
@@ -428,18 +429,7 @@ TEST(CliAnalyze, FrameChoosesWhichFrameOfADumpIsAnalysed) {
   TempDir dir;
   write_text(dir.file("s.toml"), kSmall);
   Eigen::Vector3d hole_m;
-  const std::string holed = crystal_with_one_hole_dump(&hole_m);
-  Snapshot whole;
-  for (const LatticeNode& n : hsp_fcc_nodes(0.005, 5)) {
-    ParticleRecord p;
-    p.id = int(whole.particles.size()) + 1;
-    p.position_m = n.position_m;
-    p.radius_m = 0.0025;
-    whole.particles.push_back(p);
-  }
-  std::ostringstream first;
-  write_lammps_frame(first, whole);
-  write_text(dir.file("trajectory.dump"), first.str() + holed);
+  write_text(dir.file("trajectory.dump"), crystal_dump() + crystal_dump(&hole_m));
   const std::string analyze = "analyze " + dir.file("trajectory.dump") + " --scenario " + dir.file("s.toml");
   auto vacancies = [&](const std::string& extra) {
     const CommandResult r = run_packsim(analyze + extra);
