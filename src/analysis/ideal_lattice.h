@@ -59,11 +59,15 @@ struct LatticeFit {
   double defect_percent = 0;  // vacancies / N x 100 (paper Appendix 4)
 };
 
+// The occupation tolerance of every analysis (spacings): the run's outputs and `packsim
+// analyze` agree on which nodes are filled.
+constexpr double kOccupyToleranceD = 0.15;
+
 // A particle occupies its nearest node when within `occupy_tolerance_d` spacings; two
 // particles on one node occupy it once. top_layer is the highest layer of an occupied node;
 // vacancies are empty nodes in layers below it with an occupied node in `above`. With no
 // particles or no nodes: nearest_node -1, node_distance_d infinite, all counts 0.
 LatticeFit fit_lattice(const std::vector<Eigen::Vector3d>& positions_m, const IdealLattice& lattice,
-                       double occupy_tolerance_d = 0.15);
+                       double occupy_tolerance_d = kOccupyToleranceD);
 
 }  // namespace packsim

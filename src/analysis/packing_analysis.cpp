@@ -21,8 +21,6 @@ namespace {
 constexpr double kHeightStepD = 0.5;
 // Without a lattice, the incomplete top of a packing is taken as the top 1.5 d of centres.
 constexpr double kTopBandD = 1.5;
-// A node is occupied by a particle within this many spacings (fit_lattice's default).
-constexpr double kOccupyToleranceD = 0.15;
 
 std::vector<Eigen::Vector3d> centres(const Snapshot& s) {
   std::vector<Eigen::Vector3d> c;

@@ -105,7 +105,12 @@ int main(int argc, char** argv) {
   analyze->add_option("--vacancies", analyze_options.vacancies_out,
                       "Write one CSV row per vacancy: its node, layer, position, and the ids of the particles "
                       "covering it and around it");
-  analyze->add_flag("--force", analyze_options.force, "Replace existing --json / --dump / --vacancies files");
+  analyze->add_option("--moves", analyze_options.moves_out,
+                      "Write one CSV row per move of a particle from one lattice node to another over all the "
+                      "frames (e.g. of a trajectory.dump), with whether the node it left was covered and when it "
+                      "was filled again");
+  analyze->add_flag("--force", analyze_options.force,
+                    "Replace existing --json / --dump / --vacancies / --moves files");
   packsim::SweepOptions sweep_options;
   sweep_options.jobs = std::max(1, int(std::thread::hardware_concurrency()));
   std::string sweep_input;

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/ideal_lattice.h"
+#include "analysis/node_moves.h"
 #include "analysis/packing_analysis.h"
 #include "run/prepare_run.h"
 #include "run/progress_line.h"
@@ -60,8 +62,8 @@ void print_analysis_line(const PackingAnalysis& a) {
   throw InputError{d};
 }
 
-// Frame `frame` (0-based; the last one when unset) of the dump at `path`.
-Snapshot read_frame(const std::string& path, std::optional<int> frame) {
+// Every frame of the dump at `path`, oldest first.
+std::vector<DumpFrame> read_frames(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) bad_input(path, "", "cannot read packing '" + path + "'");
   std::vector<DumpFrame> frames;
@@ -83,6 +85,11 @@ Snapshot read_frame(const std::string& path, std::optional<int> frame) {
     d.error_sentence(where, "", sentence);
     throw InputError{d};
   }
+  return frames;
+}
+
+// Frame `frame` (0-based; the last one when unset) of `frames`, read from `path`.
+Snapshot pick_frame(std::vector<DumpFrame>& frames, const std::string& path, std::optional<int> frame) {
   const int count = int(frames.size());
   if (frame && (*frame < 0 || *frame >= count)) {
     bad_input("--frame", "--frame",
@@ -92,6 +99,18 @@ Snapshot read_frame(const std::string& path, std::optional<int> frame) {
   Snapshot s = std::move(frames[size_t(frame ? *frame : count - 1)].snapshot);
   if (s.particles.empty()) bad_input(path, "", path + ": the packing has zero particles: nothing to analyse");
   return s;
+}
+
+// The ideal lattice a trajectory's moves are counted on: up to the highest particle of any
+// frame, at most the rim, as the packing analysis builds it for one frame.
+std::optional<IdealLattice> trajectory_lattice(const std::vector<Snapshot>& frames, const PreparedRun& run) {
+  double z_m = run.container.bounds_m().lo.z();
+  for (const Snapshot& f : frames) {
+    for (const ParticleRecord& p : f.particles) z_m = std::max(z_m, p.position_m.z());
+  }
+  z_m = std::min(z_m, run.container.rim_height_m());
+  const double size_m = particle_size_m(run.spec.particles);
+  return ideal_lattice(run.spec.container, run.spec.particles.shape, size_m, z_m + size_m);
 }
 
 void check_writable(const std::optional<std::string>& path, bool force, const char* option) {
@@ -104,15 +123,31 @@ void check_writable(const std::optional<std::string>& path, bool force, const ch
 
 int analyze_command(const AnalyzeOptions& options, ScenarioSpec spec) {
   const PreparedRun run = prepare_run(std::move(spec));
-  const Snapshot packing = read_frame(options.dump_path, options.frame);
+  std::vector<DumpFrame> frames = read_frames(options.dump_path);
+  // The moves need every frame; otherwise only the one analysed is kept.
+  std::vector<Snapshot> all_frames;
+  if (options.moves_out) {
+    for (const DumpFrame& f : frames) all_frames.push_back(f.snapshot);
+  }
+  const Snapshot packing = pick_frame(frames, options.dump_path, options.frame);
+  frames.clear();
   check_writable(options.json_out, options.force, "--json");
   check_writable(options.dump_out, options.force, "--dump");
   check_writable(options.vacancies_out, options.force, "--vacancies");
+  check_writable(options.moves_out, options.force, "--moves");
   const PackingAnalysis analysis = analyze_packing(packing, run.spec, run.container);
-  if (options.vacancies_out && !analysis.has_lattice) {
-    bad_input("--vacancies", "--vacancies",
-              "--vacancies: container '" + run.container.kind() + "' with " + to_string(run.spec.particles.shape) +
-                  "s has no ideal lattice to find vacancies in (spheres in tetra1..tetra5, cubes in the corner)");
+  for (const auto& [path, option] : {std::pair{options.vacancies_out, "--vacancies"}, {options.moves_out, "--moves"}}) {
+    if (path && !analysis.has_lattice) {
+      bad_input(option, option,
+                std::string(option) + ": container '" + run.container.kind() + "' with " +
+                    to_string(run.spec.particles.shape) +
+                    "s has no ideal lattice to place particles on (spheres in tetra1..tetra5, cubes in the corner)");
+    }
+  }
+  std::string moves_csv;
+  if (options.moves_out) {
+    const std::optional<IdealLattice> lattice = trajectory_lattice(all_frames, run);
+    moves_csv = node_moves_csv(node_moves(all_frames, *lattice, kOccupyToleranceD));
   }
   const std::string json = analysis_json(analysis).dump(2) + "\n";
   std::fputs(json.c_str(), stdout);
@@ -123,6 +158,7 @@ int analyze_command(const AnalyzeOptions& options, ScenarioSpec spec) {
     write_file_atomically(*options.dump_out, dump.str());
   }
   if (options.vacancies_out) write_file_atomically(*options.vacancies_out, vacancies_csv(analysis.vacancy_list));
+  if (options.moves_out) write_file_atomically(*options.moves_out, moves_csv);
   return kExitOk;
 }
 

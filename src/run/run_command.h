@@ -57,7 +57,8 @@ struct AnalyzeOptions {
   std::optional<std::string> json_out;  // also write the analysis object here
   std::optional<std::string> dump_out;  // write the frame with the per-particle labels here
   std::optional<std::string> vacancies_out;  // write vacancies.csv (one row per vacancy) here
-  bool force = false;                   // allow replacing json_out / dump_out / vacancies_out
+  std::optional<std::string> moves_out;      // write the node moves over all frames here
+  bool force = false;                   // allow replacing json_out / dump_out / vacancies_out / moves_out
 };
 
 // Analyses a packing against the scenario that made it (`spec`: its container and

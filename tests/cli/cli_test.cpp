@@ -386,6 +386,23 @@ std::string crystal_dump(Eigen::Vector3d* hole_m = nullptr) {
   return out.str();
 }
 
+// The fields of the one data row of a CSV text, after checking its header; empty (with a
+// failure) when there is not exactly one row.
+std::vector<std::string> only_csv_row(const std::string& text, const std::string& expected_header) {
+  std::istringstream csv(text);
+  std::string header, row, extra;
+  std::getline(csv, header);
+  EXPECT_EQ(header, expected_header);
+  if (!std::getline(csv, row) || std::getline(csv, extra)) {
+    ADD_FAILURE() << "expected exactly one row:\n" << text;
+    return {};
+  }
+  std::vector<std::string> fields;
+  std::stringstream split(row);
+  for (std::string f; std::getline(split, f, ',');) fields.push_back(f);
+  return fields;
+}
+
 TEST(CliAnalyze, VacanciesListsEachHoleOnceAndRefusesWhatItCannotDo) {
   TempDir dir;
   write_text(dir.file("s.toml"), kSmall);
@@ -395,16 +412,10 @@ TEST(CliAnalyze, VacanciesListsEachHoleOnceAndRefusesWhatItCannotDo) {
   const CommandResult r = run_packsim(analyze + " --vacancies " + dir.file("v.csv"));
   ASSERT_EQ(r.exit_status, 0) << r.output;
   EXPECT_EQ(nlohmann::json::parse(r.output)["vacancies"], 1);
-  std::istringstream csv(read_text(dir.file("v.csv")));
-  std::string header, row, extra;
-  std::getline(csv, header);
-  std::getline(csv, row);
-  EXPECT_FALSE(std::getline(csv, extra));
-  EXPECT_EQ(header, "node,layer,x_m,y_m,z_m,covering_ids,nearest_id,nearest_distance_d,shell_ids");
-  std::vector<std::string> fields;
-  std::stringstream split(row);
-  for (std::string f; std::getline(split, f, ',');) fields.push_back(f);
-  ASSERT_EQ(fields.size(), 9u) << row;
+  const std::vector<std::string> fields =
+      only_csv_row(read_text(dir.file("v.csv")),
+                   "node,layer,x_m,y_m,z_m,covering_ids,nearest_id,nearest_distance_d,shell_ids");
+  ASSERT_EQ(fields.size(), 9u);
   EXPECT_EQ(fields[1], "3");
   const Eigen::Vector3d node_m(std::stod(fields[2]), std::stod(fields[3]), std::stod(fields[4]));
   EXPECT_LT((node_m - hole_m).norm(), 1e-9);
@@ -442,6 +453,62 @@ TEST(CliAnalyze, FrameChoosesWhichFrameOfADumpIsAnalysed) {
   const CommandResult beyond = run_packsim(analyze + " --frame 2");
   EXPECT_EQ(beyond.exit_status, 2);
   EXPECT_NE(beyond.output.find("has 2 frames, numbered 0 to 1"), std::string::npos) << beyond.output;
+}
+
+TEST(CliAnalyze, MovesListsASphereThatChangedNodesBetweenFrames) {
+  // Frame 0: the 5-layer crystal with node 6 (layer 3) empty; frame 1: the sphere of a
+  // neighbouring node of layer 3, covered by layer 4, has moved into it.
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall);
+  const std::vector<LatticeNode> nodes = hsp_fcc_nodes(0.005, 5);
+  const int hole = 1 + 3 + 2;
+  int neighbour = -1;
+  for (size_t i = 0; i < nodes.size() && neighbour < 0; ++i) {
+    if (nodes[i].layer == 3 && std::abs((nodes[i].position_m - nodes[hole].position_m).norm() - 0.005) < 1e-9) {
+      neighbour = int(i);
+    }
+  }
+  ASSERT_GE(neighbour, 0);
+  std::string trajectory;
+  for (int frame = 0; frame < 2; ++frame) {
+    Snapshot s;
+    s.step = 1000 * frame;
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      if (int(i) == hole) continue;
+      ParticleRecord p;
+      p.id = int(i) + 1;
+      p.position_m = frame == 1 && int(i) == neighbour ? nodes[hole].position_m : nodes[i].position_m;
+      p.radius_m = 0.0025;
+      s.particles.push_back(p);
+    }
+    std::ostringstream out;
+    write_lammps_frame(out, s);
+    trajectory += out.str();
+  }
+  write_text(dir.file("trajectory.dump"), trajectory);
+  const std::string analyze = "analyze " + dir.file("trajectory.dump") + " --scenario " + dir.file("s.toml");
+  const CommandResult r = run_packsim(analyze + " --moves " + dir.file("moves.csv"));
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const std::vector<std::string> f =
+      only_csv_row(read_text(dir.file("moves.csv")),
+                   "frame,step,id,from_node,from_layer,to_node,to_layer,covered,refilled_frame,refilled_id");
+  ASSERT_EQ(f.size(), 10u);
+  // Node numbers are the ideal lattice's (by layer, then x, then y), not the generator's.
+  EXPECT_EQ(std::vector<std::string>({f[0], f[1], f[2], f[4], f[6], f[7], f[8], f[9]}),
+            std::vector<std::string>({"1", "1000", std::to_string(neighbour + 1), "3", "3",
+                                      "4",  // an interior node of layer 3 has 4 spheres above it
+                                      "-1", "0"}))
+;
+  EXPECT_NE(f[3], f[5]);
+  // As for --vacancies: no overwrite without --force, and a box has no lattice to move on.
+  write_text(dir.file("moves.csv"), "mine\n");
+  EXPECT_EQ(run_packsim(analyze + " --moves " + dir.file("moves.csv")).exit_status, 2);
+  EXPECT_EQ(read_text(dir.file("moves.csv")), "mine\n");
+  const CommandResult box = run_packsim(analyze + " --set container.kind=box --set container.size=[0.06,0.06,0.06]" +
+                                        " --moves " + dir.file("box.csv"));
+  EXPECT_EQ(box.exit_status, 2) << box.output;
+  EXPECT_NE(box.output.find("no ideal lattice"), std::string::npos) << box.output;
+  EXPECT_FALSE(file_exists(dir.file("box.csv")));
 }
 
 TEST(CliAnalyze, MissingDumpIsBadInput) {
