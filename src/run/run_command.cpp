@@ -89,14 +89,14 @@ std::vector<DumpFrame> read_frames(const std::string& path) {
 }
 
 // Frame `frame` (0-based; the last one when unset) of `frames`, read from `path`.
-Snapshot pick_frame(std::vector<DumpFrame>& frames, const std::string& path, std::optional<int> frame) {
+Snapshot pick_frame(const std::vector<DumpFrame>& frames, const std::string& path, std::optional<int> frame) {
   const int count = int(frames.size());
   if (frame && (*frame < 0 || *frame >= count)) {
     bad_input("--frame", "--frame",
               "--frame " + std::to_string(*frame) + ": '" + path + "' has " + std::to_string(count) + " frame" +
                   (count == 1 ? "" : "s") + ", numbered 0 to " + std::to_string(count - 1));
   }
-  Snapshot s = std::move(frames[size_t(frame ? *frame : count - 1)].snapshot);
+  Snapshot s = frames[size_t(frame ? *frame : count - 1)].snapshot;
   if (s.particles.empty()) bad_input(path, "", path + ": the packing has zero particles: nothing to analyse");
   return s;
 }
@@ -124,12 +124,12 @@ void check_writable(const std::optional<std::string>& path, bool force, const ch
 int analyze_command(const AnalyzeOptions& options, ScenarioSpec spec) {
   const PreparedRun run = prepare_run(std::move(spec));
   std::vector<DumpFrame> frames = read_frames(options.dump_path);
-  // The moves need every frame; otherwise only the one analysed is kept.
+  const Snapshot packing = pick_frame(frames, options.dump_path, options.frame);
+  // The moves need every frame (the analysed one copied out above); otherwise none is kept.
   std::vector<Snapshot> all_frames;
   if (options.moves_out) {
-    for (const DumpFrame& f : frames) all_frames.push_back(f.snapshot);
+    for (DumpFrame& f : frames) all_frames.push_back(std::move(f.snapshot));
   }
-  const Snapshot packing = pick_frame(frames, options.dump_path, options.frame);
   frames.clear();
   check_writable(options.json_out, options.force, "--json");
   check_writable(options.dump_out, options.force, "--dump");
