@@ -95,6 +95,41 @@ TEST(Incline, SphereRollsWithFiveSeventhsOfGSinTheta) {
   EXPECT_NEAR(w.state(b).angular_velocity_rad_per_s.norm() * kD / 2, v, 0.01 * v);
 }
 
+// The groove of the HSP's edge MA (walls AMB and AMC), inclined at 45 degrees: spheres that
+// land near an edge roll into it and stack there (docs/performance.md, "Fourteen seeds"). A
+// sphere alone in it must move down, at least as fast as rolling without slip on both walls
+// and at most as fast as sliding without friction. Rolling on two contacts turns about
+// n1 - n2 with effective radius R cos(phi/2), phi the angle between the wall normals, so
+// a_roll = g sin(alpha) / (1 + (2/5) / cos^2(phi/2)); with mu = 0.3 the Table A1 sphere
+// cannot roll (per unit mass it would need 4.5 m/s^2 of friction; mu (N1 + N2) gives 4.0), so it
+// slips.
+TEST(Groove, SphereInTheHspEdgeGrooveMovesDownBetweenRollingAndFrictionlessSliding) {
+  const double s2 = std::sqrt(2.0), s3 = std::sqrt(3.0), t_s = 0.2, R = kD / 2;
+  const Eigen::Vector3d n_amb(0, s2 / s3, 1 / s3), n_amc(1 / s2, -1 / s2, 0);  // inward, through M
+  const Eigen::Vector3d down_edge = Eigen::Vector3d(1, 1, -s2) / 2;            // from A towards M
+  World w(test_settings(1e-3));
+  const ContactMaterial glass;  // Table A1: mu 0.3, rolling 0.001, e 0.5
+  w.add_wall_planes({Plane{n_amb, 0}, Plane{n_amc, 0}}, glass);
+  const double cos_phi = n_amb.dot(n_amc);
+  // 20 d up the edge, touching both walls: the offset a n_amb + a n_amc with a (1 + cos phi) = R.
+  const Eigen::Vector3d start = -20 * kD * down_edge + R / (1 + cos_phi) * (n_amb + n_amc);
+  BodySpec s = sphere_at(start);
+  s.material = glass;
+  const BodyId b = w.add_body(s);
+  run_for(w, t_s);
+  const Eigen::Vector3d end = w.state(b).position_m;
+  const double g_along = kG * (-down_edge.z());  // g sin(alpha)
+  const double cos2_half_phi = (1 + cos_phi) / 2;
+  const double rolled = 0.5 * g_along / (1 + 0.4 / cos2_half_phi) * t_s * t_s;
+  const double slid = 0.5 * g_along * t_s * t_s;
+  const double travelled = (end - start).dot(down_edge);
+  EXPECT_GT(travelled, rolled);
+  EXPECT_LT(travelled, slid);
+  // And it stays in the groove: on both walls, within the resting overlap of a contact.
+  EXPECT_NEAR(n_amb.dot(end), R, 0.01 * kD);
+  EXPECT_NEAR(n_amc.dot(end), R, 0.01 * kD);
+}
+
 // A rounded cube sliding face down 0.3 s on a 30 degree incline with mu 0.3 (identical wall
 // and cube friction mix to mu itself), under the given friction model.
 struct SlidingCube {
