@@ -67,16 +67,14 @@ std::vector<bool> interior_mask(const std::vector<Eigen::Vector3d>& c, const std
   return interior;
 }
 
-// Height up to which the ideal lattice is built: the highest particle still in the
-// container, at most the rim (an escaped particle far above must not grow the node set,
-// whose size goes as the cube of this height).
-double lattice_height_m(const Snapshot& s, const Container& container, const OverlapAudit& audit) {
+// The highest centre of a particle still in the container (the container's floor when none).
+double top_centre_m(const Snapshot& s, const Container& container, const OverlapAudit& audit) {
   double z = container.bounds_m().lo.z();
   for (size_t i = 0; i < s.particles.size(); ++i) {
     if (!audit.escaped_flags.empty() && audit.escaped_flags[i]) continue;
     z = std::max(z, s.particles[i].position_m.z());
   }
-  return std::min(z, container.rim_height_m());
+  return z;
 }
 
 void analyze_spheres(PackingAnalysis& a, const Snapshot& s, const ScenarioSpec& spec, const Container& container,
@@ -85,9 +83,8 @@ void analyze_spheres(PackingAnalysis& a, const Snapshot& s, const ScenarioSpec& 
   const CnaResult cna = adaptive_cna(c);
   a.structure = cna.types;
   a.counts = cna.counts;
-  const double z_top = lattice_height_m(s, container, audit);
-  const std::optional<IdealLattice> lattice =
-      ideal_lattice(spec.container, spec.particles.shape, a.size_m, z_top + a.size_m);
+  const double z_top = std::min(top_centre_m(s, container, audit), container.rim_height_m());  // as the lattice
+  const std::optional<IdealLattice> lattice = packing_lattice(spec, container, z_top);
   std::optional<LatticeFit> fit;
   if (lattice && !c.empty()) {
     fit = fit_lattice(c, *lattice, kOccupyToleranceD);
@@ -152,9 +149,7 @@ void analyze_spheres(PackingAnalysis& a, const Snapshot& s, const ScenarioSpec& 
 
 void analyze_cubes(PackingAnalysis& a, const Snapshot& s, const ScenarioSpec& spec, const Container& container,
                    const OverlapAudit& audit) {
-  const double z_top = lattice_height_m(s, container, audit);
-  const std::optional<IdealLattice> lattice =
-      ideal_lattice(spec.container, spec.particles.shape, a.size_m, z_top + a.size_m);
+  const std::optional<IdealLattice> lattice = packing_lattice(spec, container, top_centre_m(s, container, audit));
   std::optional<Eigen::Quaterniond> frame;
   if (spec.container.kind == ContainerKind::Corner) frame = corner_lattice_frame(spec.container.edge_m);
   const CubeAlignment c = analyze_cube_alignment(s, a.size_m, frame, lattice ? &*lattice : nullptr);
@@ -185,6 +180,13 @@ nlohmann::json counts_json(const StructureCounts& c) {
 }
 
 }  // namespace
+
+std::optional<IdealLattice> packing_lattice(const ScenarioSpec& spec, const Container& container,
+                                           double highest_centre_m) {
+  const double size_m = particle_size_m(spec.particles);
+  const double z_m = std::min(highest_centre_m, container.rim_height_m());
+  return ideal_lattice(spec.container, spec.particles.shape, size_m, z_m + size_m);
+}
 
 PackingAnalysis analyze_packing(const Snapshot& s, const ScenarioSpec& spec, const Container& container) {
   PackingAnalysis a;

@@ -94,6 +94,13 @@ struct PackingAnalysis {
 
 PackingAnalysis analyze_packing(const Snapshot& packing, const ScenarioSpec& spec, const Container& container);
 
+// The ideal lattice (ideal_lattice.h) the analysis fits a packing of `spec` in `container`
+// to: its nodes up to one particle size above `highest_centre_m`, the highest centre, capped at
+// the rim (an escaped particle far above must not grow the node set, whose size goes as the
+// cube of this height). Empty where the container has no known lattice.
+std::optional<IdealLattice> packing_lattice(const ScenarioSpec& spec, const Container& container,
+                                           double highest_centre_m);
+
 // summary.json "analysis": the names other tools rely on (null where a measure does not apply).
 nlohmann::json analysis_json(const PackingAnalysis& a);
 

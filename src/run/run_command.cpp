@@ -11,7 +11,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/ideal_lattice.h"
 #include "analysis/node_moves.h"
 #include "analysis/packing_analysis.h"
 #include "run/prepare_run.h"
@@ -101,16 +100,14 @@ Snapshot pick_frame(const std::vector<DumpFrame>& frames, const std::string& pat
   return s;
 }
 
-// The ideal lattice a trajectory's moves are counted on: up to the highest particle of any
-// frame, at most the rim, as the packing analysis builds it for one frame.
+// The ideal lattice a trajectory's moves are counted on: the packing analysis's, up to the
+// highest particle of any frame.
 std::optional<IdealLattice> trajectory_lattice(const std::vector<Snapshot>& frames, const PreparedRun& run) {
-  double z_m = run.container.bounds_m().lo.z();
+  double top_m = run.container.bounds_m().lo.z();
   for (const Snapshot& f : frames) {
-    for (const ParticleRecord& p : f.particles) z_m = std::max(z_m, p.position_m.z());
+    for (const ParticleRecord& p : f.particles) top_m = std::max(top_m, p.position_m.z());
   }
-  z_m = std::min(z_m, run.container.rim_height_m());
-  const double size_m = particle_size_m(run.spec.particles);
-  return ideal_lattice(run.spec.container, run.spec.particles.shape, size_m, z_m + size_m);
+  return packing_lattice(run.spec, run.container, top_m);
 }
 
 void check_writable(const std::optional<std::string>& path, bool force, const char* option) {
