@@ -155,6 +155,12 @@ int main(int argc, char** argv) {
     const std::string relaxed = world.save_state();
     std::ofstream(std::filesystem::path(out_dir) / "target.txt") << target_id << "\n";
 
+    // The traced bed spheres' bodies: the cut's bodies are numbered in cut order.
+    std::vector<packsim::BodyId> traced_bed;
+    for (int bed_id : trace_ids)
+      for (std::size_t c = 0; c < cut.size(); ++c)
+        if (cut[c].record.id == bed_id) traced_bed.push_back(static_cast<packsim::BodyId>(c));
+
     std::ofstream drops(std::filesystem::path(out_dir) / "drops.csv");
     drops << "k,dx_d,dy_d,x_m,y_m,z_m\n";
     int k = 0;
@@ -167,9 +173,7 @@ int main(int argc, char** argv) {
         w.restore_state(relaxed);
         const packsim::BodyId projectile = w.add_body(sphere_body(spec, 1, target->radius_m, release));
         std::vector<packsim::BodyId> traced{projectile};
-        for (int bed_id : trace_ids)
-          for (std::size_t c = 0; c < cut.size(); ++c)
-            if (cut[c].record.id == bed_id) traced.push_back(static_cast<packsim::BodyId>(c));
+        traced.insert(traced.end(), traced_bed.begin(), traced_bed.end());
         std::ofstream trace;
         if (!trace_ids.empty()) {
           trace.open(std::filesystem::path(out_dir) / "packsim" / ("trace_" + std::to_string(k) + ".csv"));

@@ -17,6 +17,7 @@ import csv
 import math
 import sys
 
+import bed_neighbours
 from lammps_text import last_frame
 
 
@@ -44,9 +45,9 @@ def main():
     for engine in engines:
         relaxed = read_dump(f"{out}/{engine}/relaxed.dump")
         drift = max(math.dist(relaxed[i][:3], region[i][:3]) for i in moving) / size
-        covered = {i for i in moving if any(j != i and relaxed[j][2] - relaxed[i][2] > 0.5 * size and
-                                            math.dist(relaxed[j][:3], relaxed[i][:3]) < 1.05 * size
-                                            for j in relaxed)}
+        ids = sorted(relaxed)
+        points = [relaxed[i][:3] for i in ids]
+        covered = {ids[k] for k in bed_neighbours.covered(points, size, bed_neighbours.neighbours(points, size))}
         rows = []
         for d in drops:
             final = read_dump(f"{out}/{engine}/drop_{d['k']}.dump")

@@ -10,10 +10,10 @@ their own layer, so that a node beside them is open. Prints the number kept on s
 COUNT of them (default 10, random.seed(SEED), default 1) as "id x y" lines on stdout: the
 --target and the x, y of --drop for bench/knock-study/run. Python 3 standard library.
 """
-import math
 import random
 import sys
 
+import bed_neighbours
 from lammps_text import last_frame
 
 
@@ -28,29 +28,16 @@ def main():
     size = spheres[0][5]
     heights = sorted(s[3] for s in spheres)
     surface = heights[int(0.97 * len(heights))]
-    near = [s for s in spheres if surface - 4 * size < s[3] <= surface - 0.5 * size]
-    cells = {}
-    for s in spheres:
-        if s[3] > surface - 5 * size:
-            cells.setdefault((int(s[1] // size), int(s[2] // size), int(s[3] // size)), []).append(s)
-
-    def neighbours(s):
-        cx, cy, cz = int(s[1] // size), int(s[2] // size), int(s[3] // size)
-        for i in (-1, 0, 1):
-            for j in (-1, 0, 1):
-                for k in (-1, 0, 1):
-                    for t in cells.get((cx + i, cy + j, cz + k), []):
-                        if t[0] != s[0] and math.dist(s[1:4], t[1:4]) < 1.05 * size:
-                            yield t
-
+    near_surface = {s for s in spheres if surface - 4 * size < s[3] <= surface - 0.5 * size}
+    points = [s[1:4] for s in spheres]
+    near = bed_neighbours.neighbours(points, size)
+    covered = bed_neighbours.covered(points, size, near)
     kept = []
-    for s in near:
-        if s[4]:
+    for k, s in enumerate(spheres):
+        if s not in near_surface or s[4] or k not in covered:
             continue
-        around = list(neighbours(s))
-        covered = any(t[3] - s[3] > 0.5 * size for t in around)
-        in_layer = sum(1 for t in around if abs(t[3] - s[3]) < 0.1 * size)
-        if covered and in_layer < 4:
+        in_layer = sum(1 for j in near[k] if abs(spheres[j][3] - s[3]) < 0.1 * size)
+        if in_layer < 4:
             kept.append(s)
     print(f"{len(kept)} spheres qualify", file=sys.stderr)
     random.seed(seed)
