@@ -8,6 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are linked into the Python module (python/) as well as the programs, so they are
+# compiled position-independent once rather than twice. -fno-semantic-interposition lets the
+# compiler inline and call directly within a library as it does without -fPIC (nothing of ours
+# is meant to be interposed): without it the default scenario ran 1.7 % slower.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 # Every dependency is a Debian package (scripts/install-deps.sh installs them).
 find_package(PkgConfig REQUIRED)

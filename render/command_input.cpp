@@ -21,7 +21,7 @@ void bad_input(const std::string& where, const std::string& sentence) {
   throw InputError{d};
 }
 
-DumpFrame read_dump_frame(const std::string& path, int index) {
+std::vector<DumpFrame> read_dump_frames(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || fs::is_directory(path)) {
     bad_input(path, std::string("cannot read the packing (expected a LAMMPS text dump): ") +
@@ -48,6 +48,11 @@ DumpFrame read_dump_frame(const std::string& path, int index) {
     throw InputError{d};
   }
   if (frames.empty()) bad_input(path, "expected a LAMMPS text dump with at least one frame (found none)");
+  return frames;
+}
+
+DumpFrame read_dump_frame(const std::string& path, int index) {
+  std::vector<DumpFrame> frames = read_dump_frames(path);
   const int n = static_cast<int>(frames.size());
   const int i = index < 0 ? n + index : index;
   if (i < 0 || i >= n) {

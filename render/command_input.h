@@ -19,6 +19,8 @@ namespace packsim::render {
 // Frame `index` of a LAMMPS dump (0 the first, -1 the last, -2 the one before...). A missing
 // file, a malformed dump (with its line) and an index out of range are bad input.
 DumpFrame read_dump_frame(const std::string& path, int index = -1);
+// Every frame of a LAMMPS dump, oldest first; bad input as for read_dump_frame.
+std::vector<DumpFrame> read_dump_frames(const std::string& path);
 
 // The scenario a packing came from: `scenario_path` with `sets` when given, else
 // scenario.resolved.toml next to the dump when there is one (`used_path` says which), else

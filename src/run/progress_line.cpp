@@ -6,8 +6,8 @@
 
 namespace packsim {
 
-ProgressLine::ProgressLine()
-    : enabled_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()), last_(start_) {}
+ProgressLine::ProgressLine(bool wanted)
+    : enabled_(wanted && isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 void ProgressLine::on_progress(const RunProgress& p) {
   if (!enabled_) return;

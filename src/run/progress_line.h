@@ -10,7 +10,8 @@ namespace packsim {
 
 class ProgressLine : public RunObserver {
  public:
-  ProgressLine();  // enabled when stderr is a terminal
+  // Enabled when `wanted` and stderr is a terminal.
+  explicit ProgressLine(bool wanted = true);
   void on_progress(const RunProgress& p) override;
   void finish();  // ends the line
 

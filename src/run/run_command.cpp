@@ -199,11 +199,13 @@ CheckpointFile checkpoint_to_resume(const std::string& dir, const ScenarioSpec& 
 
 }  // namespace
 
-int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<bool>& interrupt) {
+RunOutcome execute_run(const RunOptions& options, ScenarioSpec spec, const std::atomic<bool>& interrupt) {
   // Everything that can fail on the input fails here, before anything is written.
   const PreparedRun run = prepare_run(std::move(spec));
   const bool resuming = options.resume_dir.has_value();
-  const std::string dir = resuming ? *options.resume_dir : choose_run_directory(options.out, options.scenario_path, options.force);
+  RunOutcome outcome;
+  outcome.dir = resuming ? *options.resume_dir : choose_run_directory(options.out, options.scenario_path, options.force);
+  const std::string& dir = outcome.dir;
   const std::optional<CheckpointFile> checkpoint =
       resuming ? std::optional<CheckpointFile>(checkpoint_to_resume(dir, run.spec)) : std::nullopt;
   const std::string resolved = write_resolved_toml(run.spec);
@@ -211,52 +213,65 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   if (!resuming) create_run_directory(dir, options.force);
 
   RunWriter writer(dir, run.spec, resolved, checkpoint ? &*checkpoint : nullptr);
-  ProgressLine progress;
+  ProgressLine progress(options.report);
   ObserverList observers;
   observers.add(&writer);
   observers.add(&progress);
   if (extension) observers.add(extension.get());
+  if (options.observer) observers.add(options.observer);
   std::optional<AlignmentTracker> alignment;
   if (run.spec.particles.shape == ParticleShape::Cube && run.spec.output.alignment_every > 0) {
     alignment.emplace(dir, run.spec, run.container, resuming);
     observers.add(&*alignment);
+    outcome.alignment_tracked = true;
   }
-  if (checkpoint) {
+  if (checkpoint && options.report) {
     std::printf("resuming %s from its checkpoint (written after %.6g s of wall time)\n", dir.c_str(),
                 checkpoint->wall_seconds);
   }
-  const RunResult result = run_simulation(run, observers, &interrupt, checkpoint ? &checkpoint->state : nullptr);
+  outcome.result = run_simulation(run, observers, &interrupt, checkpoint ? &checkpoint->state : nullptr);
+  const RunResult& result = outcome.result;
   progress.finish();
 
   RunInfo info;
   info.resolved_toml = resolved;
   info.wall_seconds = writer.wall_seconds();
   info.exit_status = result.status == RunStatus::Interrupted ? kExitInterrupted : kExitOk;
-  const PackingAnalysis analysis = analyze_packing(result.final_snapshot, run.spec, run.container);
+  outcome.analysis = analyze_packing(result.final_snapshot, run.spec, run.container);
   if (alignment) {
-    alignment->finish(result.final_snapshot, analysis);
+    alignment->finish(result.final_snapshot, outcome.analysis);
     info.extra_sections["alignment_over_time"] = alignment->summary_json();
   }
-  writer.finish(result, info, analysis);
+  writer.finish(result, info, outcome.analysis);
   if (extension) extension->finish(result);
   // A finished run has nothing to resume; an interrupted one keeps its checkpoint.
   if (result.status != RunStatus::Interrupted) std::filesystem::remove(checkpoint_path(dir));
+  outcome.wall_seconds = info.wall_seconds;
+  outcome.exit_status = info.exit_status;
+  if (extension) outcome.extension_files = extension->files();
+  return outcome;
+}
 
+int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<bool>& interrupt) {
+  const int count = spec.particles.count;
+  const double trajectory_interval_s = spec.output.trajectory_interval_s;
+  const RunOutcome outcome = execute_run(options, std::move(spec), interrupt);
+  const RunResult& result = outcome.result;
+  const PackingAnalysis& analysis = outcome.analysis;
   if (result.status == RunStatus::Interrupted) {
     std::fprintf(stderr, "interrupted at t = %.6g s: wrote a consistent packing.dump of the %d particles fed so far\n",
                  result.simulated_s, result.particles);
   }
   std::printf("placed %d of %d particles | simulated %.6g s (%.6g s skipped while idle, %lld steps) | wall %.3g s | %s\n",
-              result.particles, run.spec.particles.count, result.simulated_s, result.skipped_s,
-              static_cast<long long>(result.steps), info.wall_seconds, to_string(result.status));
+              result.particles, count, result.simulated_s, result.skipped_s,
+              static_cast<long long>(result.steps), outcome.wall_seconds, to_string(result.status));
   print_analysis_line(analysis);
-  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s%s%s%s%s%s\n", dir.c_str(),
-              analysis.spheres ? " fcc_vs_height.csv" : "", analysis.hsp ? " efficiency.csv" : "",
+  std::printf("files in %s/: packing.dump timeseries.csv summary.json scenario.resolved.toml%s%s%s%s%s%s\n",
+              outcome.dir.c_str(), analysis.spheres ? " fcc_vs_height.csv" : "", analysis.hsp ? " efficiency.csv" : "",
               analysis.has_lattice ? " vacancies.csv" : "",
-              alignment ? " alignment.csv dice_alignment.csv healing.csv" : "",
-              run.spec.output.trajectory_interval_s > 0 ? " trajectory.dump" : "",
-              extension ? extension->files().c_str() : "");
-  return info.exit_status;
+              outcome.alignment_tracked ? " alignment.csv dice_alignment.csv healing.csv" : "",
+              trajectory_interval_s > 0 ? " trajectory.dump" : "", outcome.extension_files.c_str());
+  return outcome.exit_status;
 }
 
 }  // namespace packsim

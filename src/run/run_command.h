@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/packing_analysis.h"
 #include "run/prepare_run.h"
 #include "run/run_driver.h"
 #include "scenario/scenario_reader.h"
@@ -42,7 +43,27 @@ struct RunOptions {
   // packsim run --resume RUN_DIR: continue the run in RUN_DIR from its checkpoint.txt; the
   // scenario is RUN_DIR/scenario.resolved.toml (scenario_path names it).
   std::optional<std::string> resume_dir;
+  // Also told of the run as it goes (the Python module's progress callback); may be null.
+  RunObserver* observer = nullptr;
+  // The progress line on a terminal and the "resuming ..." line: off for library callers.
+  bool report = true;
 };
+
+// What a run left: its directory, how it ended and the analysis of its final packing.
+struct RunOutcome {
+  std::string dir;
+  RunResult result;
+  PackingAnalysis analysis;
+  double wall_seconds = 0;
+  int exit_status = kExitOk;
+  bool alignment_tracked = false;  // dice: alignment.csv, dice_alignment.csv, healing.csv
+  std::string extension_files;  // " frames/ movie.mp4": what the extension wrote
+};
+
+// Runs a scenario (already read into `spec`) into its run directory and writes every file of
+// it; prints nothing but the progress line and the "resuming" line (options.report). Bad
+// input throws InputError before anything is written.
+RunOutcome execute_run(const RunOptions& options, ScenarioSpec spec, const std::atomic<bool>& interrupt);
 
 // Runs a scenario (already read into `spec`) into its run directory; prints the closing
 // report on stdout. Bad input: the diagnostics on stderr, exit 2, nothing written.
