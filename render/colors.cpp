@@ -107,7 +107,8 @@ ParticleColors particle_colors(const DumpFrame& frame, const ColorChoice& choice
       if (it == frame.extra.end()) {
         throw std::invalid_argument(
             "--color-by structure needs the dump column 'structure' (written by packsim run and packsim analyze "
-            "--dump); the dump has: " + column_list(frame));
+            "--dump), or a scenario to compute it (--scenario, or scenario.resolved.toml beside the dump); the dump "
+            "has: " + column_list(frame));
       }
       std::array<int, 5> counts{};
       for (std::size_t i = 0; i < it->second.size(); ++i) {

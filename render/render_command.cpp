@@ -8,6 +8,7 @@
 #include "render/camera.h"
 #include "render/colors.h"
 #include "render/command_input.h"
+#include "render/frame_labels.h"
 #include "render/renderer.h"
 #include "render/scene.h"
 
@@ -39,10 +40,12 @@ int render_command(const RenderOptions& options) {
     bad_input(kWhere, "--supersample must be 1 ... 4 (got " + std::to_string(options.supersample) + ")");
   }
   check_output_file(options.out, options.force, "-o", ".png");
-  const DumpFrame frame = read_dump_frame(options.dump_path, options.frame);
+  DumpFrame frame = read_dump_frame(options.dump_path, options.frame);
   std::string scenario_used;
   const std::optional<PreparedRun> run =
       scenario_for_dump(options.dump_path, options.scenario_path, options.sets, &scenario_used);
+  // A dump without the labels (another program's) is analysed against its container.
+  if (run) add_missing_labels(frame, color, *run);
   std::vector<bool> drawn;  // the legend counts what is drawn
   if (clip) {
     for (const ParticleRecord& p : frame.snapshot.particles) drawn.push_back(clip->keeps(p.position_m));

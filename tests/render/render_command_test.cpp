@@ -82,6 +82,24 @@ TEST(RenderCommand, NeverOverwritesWithoutForce) {
   EXPECT_EQ(run_packsim("render " + f.dump + " --size 64x48 --force -o " + f.dir.file("a.png")).exit_status, 0);
 }
 
+TEST(RenderCommand, ComputesTheStructureOfADumpWithoutItFromTheScenario) {
+  Files f;
+  DumpFrame plain = test::hsp_crystal(0.005, 5);
+  plain.extra.clear();
+  test::write_dump(f.dir.file("plain.dump"), plain);
+  ASSERT_EQ(run_packsim("analyze " + f.dir.file("plain.dump") + " --scenario " + f.scenario + " --dump " +
+                        f.dir.file("labelled.dump")).exit_status, 0);
+  for (const char* name : {"plain", "labelled"}) {
+    const CommandResult r = run_packsim("render " + f.dir.file(std::string(name) + ".dump") + " --scenario " +
+                                        f.scenario + " --color-by structure --size 96x72 -o " +
+                                        f.dir.file(std::string(name) + ".png"));
+    ASSERT_EQ(r.exit_status, 0) << r.output;
+    EXPECT_NE(r.output.find("colour by structure: other"), std::string::npos) << r.output;
+  }
+  // The labels computed on the fly are those of packsim analyze.
+  EXPECT_EQ(packsim::test::read_text(f.dir.file("plain.png")), packsim::test::read_text(f.dir.file("labelled.png")));
+}
+
 struct BadRender {
   const char* name;
   const char* args;  // after "render"; DUMP, SCENARIO, DIR stand for the fixture's paths
@@ -122,6 +140,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadRender{"FolderRefusesFiles", "DUMP -o /proc/out.png", "folder '/proc' is not writable"},
         BadRender{"BadSize", "DUMP --size 10x10 -o DIR/out.png", "expected WIDTHxHEIGHT in pixels, each 16 ... 8192"},
         BadRender{"UnknownColumn", "DUMP --color-by nosuch -o DIR/out.png", "(got 'nosuch'; the dump has: id type x"},
+        // Without a scenario there is no container to compute the labels against.
         BadRender{"NoStructureColumn", "DIR/plain.dump --color-by structure -o DIR/out.png",
                   "needs the dump column 'structure'"},
         BadRender{"BadClip", "DUMP --clip 'q<1' -o DIR/out.png", "--clip: expected x<V"},
