@@ -65,6 +65,13 @@ target_link_libraries(packsim PRIVATE packsim_core packsim_sim_float packsim_ren
 add_executable(packsim-double src/cli/main.cpp)
 target_link_libraries(packsim-double PRIVATE packsim_core packsim_sim_double packsim_render CLI11::CLI11)
 set_target_properties(packsim packsim-double PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+include(GNUInstallDirs)
+install(TARGETS packsim packsim-double RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+option(PACKSIM_PYTHON "Build the Python module (python/, docs/python.md)" ON)
+if(PACKSIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 option(PACKSIM_BENCHMARKS "Build the benchmarks (bench/)" ON)
 if(PACKSIM_BENCHMARKS)

@@ -8,6 +8,8 @@ packages=(
   libbenchmark-dev
   libosmesa6-dev libpng-dev   # render/: offscreen OpenGL (no display or GPU) and PNG
   gnuplot-nox ffmpeg          # run time only: packsim figures, the MP4 of [render] frames
+  pybind11-dev python3-dev python3-numpy   # python/: the packsim module (docs/python.md)
+  python3-pytest python3-matplotlib        # its tests and examples/nb_sweep.py
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -27,3 +27,18 @@ endfunction()
 foreach(module scenario geometry sim io analysis run cli render stability)
   packsim_test_binary(${module})
 endforeach()
+
+# The Python module's tests (tests/python/, pytest from Debian's python3-pytest): one ctest
+# per file, run by the interpreter the module was built for, with build/python on its path.
+if(PACKSIM_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${python_tests})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python.${test_name}
+             COMMAND ${PACKSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${test_name} PROPERTIES
+      LABELS python TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PACKSIM_BIN=$<TARGET_FILE:packsim>;PACKSIM_BUILD_DIR=${CMAKE_BINARY_DIR};MPLBACKEND=Agg")
+  endforeach()
+endif()
