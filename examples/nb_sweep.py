@@ -48,6 +48,7 @@ def main() -> None:
     ax.plot(batches, means, "-", color="k", lw=1, label="mean over seeds")
     ax.set_xscale("log")
     ax.set_xticks(batches, [str(b) for b in batches])
+    ax.minorticks_off()
     ax.set_xlabel("batch size $N_B$")
     ax.set_ylabel("defects (% of nodes)")
     ax.set_title(f"{count} spheres in the HSP, {seeds} seeds each")

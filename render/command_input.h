@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/lammps_dump.h"
+#include "run/output_file.h"  // check_output_file, folder_is_writable
 #include "run/prepare_run.h"
 #include "scenario/diagnostics.h"
 
@@ -27,16 +28,6 @@ std::vector<DumpFrame> read_dump_frames(const std::string& path);
 // nothing. Bad scenarios throw InputError as `packsim run` would.
 std::optional<PreparedRun> scenario_for_dump(const std::string& dump_path, const std::optional<std::string>& scenario_path,
                                              const std::vector<std::string>& sets, std::string* used_path = nullptr);
-
-// An output file can be written: its name ends in `extension` (when given), its folder
-// exists and is writable, and the file does not exist unless `force`. `option` names the
-// option in the message ("-o").
-void check_output_file(const std::string& path, bool force, const std::string& option,
-                       const std::string& extension = "");
-
-// A file can be created in `folder`: tried by creating and removing a probe file, since
-// access(W_OK) says yes to root even on read-only or virtual file systems.
-bool folder_is_writable(const std::string& folder);
 
 // "WIDTHxHEIGHT" in pixels, each 16 ... 8192. `option` names the option in the message.
 void parse_size(const std::string& text, const std::string& option, int& width_px, int& height_px);

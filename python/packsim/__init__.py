@@ -16,10 +16,12 @@ from __future__ import annotations
 
 import csv
 import json
+import operator
 import os
 import signal
 import subprocess
 import tempfile
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Dict, Mapping, Optional, Sequence, Tuple, Union
@@ -33,7 +35,7 @@ from ._toml import toml_value
 __all__ = [
     "InputError", "Scenario", "Frame", "Run", "Analysis", "Sweep",
     "run", "resume", "load_run", "read_dump", "read_trajectory", "write_dump", "analyze", "render", "sweep",
-    "program", "__version__", "bullet_version",
+    "program", "known_scenario_keys", "__version__", "bullet_version",
 ]
 
 __version__: str = _packsim.version
@@ -69,8 +71,9 @@ class Scenario:
     @classmethod
     def from_toml(cls, text: str, name: str = "<string>.toml",
                   overrides: Optional[Mapping[str, Any]] = None) -> "Scenario":
-        """Reads a scenario from TOML text; ``name`` stands for the file in messages and names the
-        default run directory."""
+        """Reads a scenario from TOML text; ``name`` stands for the file: it appears in messages,
+        names the default run directory, and its folder is where relative paths inside the text
+        (``container.file``) are found."""
         overrides = dict(overrides or {})
         native = _packsim.NativeScenario.read_text(text, name, _override_pairs(overrides))
         return cls(native, ("text", text), name, overrides)
@@ -114,6 +117,21 @@ class Scenario:
         extra = f", overrides={self._overrides!r}" if self._overrides else ""
         return f"Scenario({self._name!r}{extra})"
 
+    def __reduce__(self):
+        # Pickled as what it was read from, so that it crosses to other processes (multiprocessing).
+        return (_rebuild_scenario, (self._source, self._name, self._overrides))
+
+
+def _rebuild_scenario(source: Tuple[str, str], name: str, overrides: Dict[str, Any]) -> Scenario:
+    if source[0] == "path":
+        return Scenario.load(source[1], overrides)
+    return Scenario.from_toml(source[1], name, overrides)
+
+
+def known_scenario_keys() -> list:
+    """Every dotted key a scenario may set (materials.<name>.* for each material)."""
+    return list(_packsim.known_scenario_keys())
+
 
 def _override_pairs(overrides: Mapping[str, Any]) -> list:
     return [(str(k), toml_value(v)) for k, v in overrides.items()]
@@ -147,9 +165,18 @@ class Frame:
         return cls(**d)
 
 
+def _frame_of(packing: Union[Frame, "Run"], **arrays) -> Frame:
+    """The Frame of a Frame or Run; arrays given beside it would be ignored, so they are refused."""
+    given = [k for k, v in arrays.items() if v is not None]
+    if given:
+        raise ValueError(f"give either a Frame/Run or arrays, not both (got {', '.join(given)} too)")
+    return packing.frame if isinstance(packing, Run) else packing
+
+
 def read_dump(path: PathLike, frame: int = -1) -> Frame:
-    """Frame ``frame`` of a LAMMPS text dump (0 the first, -1 the last, as in Python)."""
-    return Frame._from_native(_packsim.read_dump(os.fspath(path), int(frame)))
+    """Frame ``frame`` of a LAMMPS text dump (0 the first, -1 the last, as in Python; IndexError
+    when out of range)."""
+    return Frame._from_native(_packsim.read_dump(os.fspath(path), operator.index(frame)))
 
 
 def read_trajectory(path: PathLike) -> list:
@@ -163,21 +190,20 @@ def write_dump(path: PathLike, packing: Union[Frame, "Run", None] = None, *, pos
     """Writes one frame as a LAMMPS text dump that OVITO opens (and ``packsim analyze`` reads).
 
     Give a Frame or Run, or the arrays. Missing arrays default to ids 1..N, type 1, identity
-    quaternions, radius 0, half extents 0, and the box to the particles' bounds. The file is
-    written atomically; an existing file is kept unless ``force``.
+    quaternions, radius 0, half extents 0, and the box to the particles' bounds. ``columns``
+    adds per-particle columns (one-word names). The file is written atomically; an existing
+    file is kept unless ``force`` (InputError, as the CLI's ``-o``).
     """
     if packing is not None:
-        f = packing.frame if isinstance(packing, Run) else packing
+        f = _frame_of(packing, positions=positions, radii=radii, half_extents=half_extents, quaternions=quaternions,
+                      types=types, ids=ids, box_lo=box_lo, box_hi=box_hi)
         positions, radii, half_extents, quaternions = f.positions, f.radii, f.half_extents, f.quaternions
         types, ids, step, box_lo, box_hi = f.types, f.ids, f.step, f.box_lo, f.box_hi
         columns = {**f.columns, **dict(columns or {})}
     if positions is None:
         raise ValueError("write_dump needs a Frame or Run, or positions=")
-    path = os.fspath(path)
-    if os.path.exists(path) and not force:
-        raise FileExistsError(f"{path} exists; pass force=True to replace it")
-    _packsim.write_dump(path, positions, radii, half_extents, quaternions, types, ids, int(step), box_lo, box_hi,
-                        dict(columns or {}))
+    _packsim.write_dump(os.fspath(path), positions, radii, half_extents, quaternions, types, ids, int(step), box_lo,
+                        box_hi, dict(columns or {}), bool(force))
 
 
 @dataclass
@@ -187,6 +213,7 @@ class Analysis:
     one value per particle, None where a label does not apply (docs/analysis.md)."""
     measures: Dict[str, Any]
     labels: Dict[str, Optional[np.ndarray]]
+    vacancies: list = field(default_factory=list)  # vacancies.csv: node, layer, position, covering_ids, ...
 
     def __getitem__(self, key: str) -> Any:
         return self.measures[key]
@@ -210,25 +237,24 @@ class Analysis:
         return self.labels["misorientation_deg"]
 
 
-def analyze(positions: Union[np.ndarray, Frame, "Run"], *, scenario: Union[Scenario, PathLike], radii=None,
-            quaternions=None, half_extents=None, types=None, ids=None) -> Analysis:
+def analyze(positions: Union[np.ndarray, Frame, "Run"], *, scenario: Union[Scenario, PathLike, None] = None,
+            radii=None, quaternions=None, half_extents=None, types=None, ids=None) -> Analysis:
     """Every structure measure of a packing in the scenario's container, as ``packsim analyze``.
 
-    ``positions`` is an (N, 3) array in metres, or a Frame or Run. Spheres need ``radii``
-    (an array or one number; default: half the scenario's particles.diameter); dice need
-    ``half_extents`` and ``quaternions``.
+    ``positions`` is an (N, 3) array in metres, or a Frame or Run (a Run brings its own
+    scenario). Without ``radii`` and ``half_extents`` the particles are the scenario's: spheres
+    of half particles.diameter, or dice of half particles.edge (which need ``quaternions``).
     """
-    s = _scenario(scenario)
     if isinstance(positions, (Frame, Run)):
-        f = positions.frame if isinstance(positions, Run) else positions
+        if scenario is None and isinstance(positions, Run):
+            scenario = positions.scenario
+        f = _frame_of(positions, radii=radii, quaternions=quaternions, half_extents=half_extents, types=types, ids=ids)
         positions, radii, half_extents, quaternions, types, ids = (
             f.positions, f.radii, f.half_extents, f.quaternions, f.types, f.ids)
-    if radii is None and half_extents is None:
-        particles = s.settings["particles"]
-        if particles.get("shape", "sphere") == "sphere":
-            radii = float(particles["diameter"]) / 2
-    native = _packsim.analyze(s._native, positions, radii, half_extents, quaternions, types, ids)
-    return Analysis(json.loads(native["analysis_json"]), native["labels"])
+    if scenario is None:
+        raise ValueError("analyze needs scenario= (the container and particles), unless given a Run")
+    native = _packsim.analyze(_scenario(scenario)._native, positions, radii, half_extents, quaternions, types, ids)
+    return Analysis(json.loads(native["analysis_json"]), native["labels"], list(native["vacancies"]))
 
 
 # --- runs ------------------------------------------------------------------------------------
@@ -241,6 +267,7 @@ class Run:
     exit_status: int            # the CLI's: 0, or 130 when interrupted
     summary: Dict[str, Any]     # summary.json
     frame: Frame                # the final packing (packing.dump, with its analysis labels)
+    scenario: Scenario          # the resolved scenario it ran (scenario.resolved.toml)
 
     @property
     def analysis(self) -> Dict[str, Any]:
@@ -253,7 +280,8 @@ class Run:
     half_extents = property(lambda self: self.frame.half_extents, doc="(N, 3) float64, m")
     types = property(lambda self: self.frame.types, doc="(N,) int32")
     ids = property(lambda self: self.frame.ids, doc="(N,) int64")
-    labels = property(lambda self: self.frame.columns, doc="per-particle analysis labels, as packing.dump's columns")
+    labels = property(lambda self: self.frame.columns,
+                      doc="packing.dump's analysis columns (float64, the dump's names: structure, interior, wall, ...)")
 
 
 def run(scenario: Union[Scenario, PathLike], out: Optional[PathLike] = None, progress: Optional[Progress] = None,
@@ -283,24 +311,36 @@ def _run_native(s: Scenario, out: str, progress: Optional[Progress], force: bool
     return _run_result(native)
 
 
+def _read_summary(run_dir: str) -> Dict[str, Any]:
+    with open(os.path.join(run_dir, "summary.json"), encoding="utf-8") as f:
+        return json.load(f)
+
+
 def _run_result(native: Dict[str, Any]) -> Run:
-    with open(os.path.join(native["dir"], "summary.json"), encoding="utf-8") as f:
-        summary = json.load(f)
-    return Run(native["dir"], native["status"], native["exit_status"], summary, Frame._from_native(native["frame"]))
+    # The scenario keeps its source's name, so relative paths in it resolve as they did.
+    scenario = Scenario.from_toml(native["resolved_toml"], name=native["source_file"])
+    return Run(native["dir"], native["status"], native["exit_status"], _read_summary(native["dir"]),
+               Frame._from_native(native["frame"]), scenario)
 
 
 def resume(run_dir: PathLike, progress: Optional[Progress] = None) -> Run:
     """Continues a stopped run from its checkpoint, as ``packsim run --resume RUN_DIR``."""
-    return _run_result(_packsim.resume(os.fspath(run_dir), progress))
+    run_dir = os.fspath(run_dir)
+    resolved = Scenario.load(os.path.join(run_dir, "scenario.resolved.toml"))
+    if resolved.precision != _packsim.bullet_precision:
+        _call_program([program(), "run", "--resume", run_dir], what="run --resume")
+        return load_run(run_dir)
+    return _run_result(_packsim.resume(run_dir, progress))
 
 
 def load_run(run_dir: PathLike) -> Run:
     """The results of a run directory written earlier (by packsim run, sweep or Python)."""
     run_dir = os.fspath(run_dir)
-    with open(os.path.join(run_dir, "summary.json"), encoding="utf-8") as f:
-        summary = json.load(f)
+    summary = _read_summary(run_dir)
+    resolved = Path(run_dir, "scenario.resolved.toml").read_text(encoding="utf-8")
+    scenario = Scenario.from_toml(resolved, name=summary.get("scenario") or os.path.join(run_dir, "scenario.resolved.toml"))
     return Run(run_dir, summary["status"], summary["exit_status"], summary,
-               read_dump(os.path.join(run_dir, "packing.dump")))
+               read_dump(os.path.join(run_dir, "packing.dump")), scenario)
 
 
 def _run_in_sibling(s: Scenario, out: Optional[PathLike], progress: Optional[Progress], force: bool) -> Run:
@@ -339,8 +379,8 @@ def render(packing: Union[Frame, Run, np.ndarray], *, scenario: Union[Scenario, 
            ambient_occlusion: bool = True, png: Optional[PathLike] = None, force: bool = False) -> np.ndarray:
     """An image of a packing, as ``packsim render`` draws it: an (H, W, 3) uint8 array.
 
-    ``packing`` is a Frame, a Run, or an (N, 3) array of positions with ``radii`` /
-    ``half_extents``. With a scenario the container is drawn and ``color_by="structure"``
+    ``packing`` is a Frame, a Run (drawn in its own scenario's container), or an (N, 3) array of
+    positions with ``radii`` / ``half_extents``. With a scenario the container is drawn and ``color_by="structure"``
     works on packings without labels (they are computed). ``view``: "top", "side", "iso" or
     "az=..,el=..[,fov=..][,zoom=..]"; ``color_by``: "auto", "structure", "type", "height",
     "none" or a column name; ``clip``: "x<V" and the like (docs/rendering.md). ``png`` also
@@ -348,12 +388,12 @@ def render(packing: Union[Frame, Run, np.ndarray], *, scenario: Union[Scenario, 
     """
     ids = None
     if isinstance(packing, (Frame, Run)):
-        f = packing.frame if isinstance(packing, Run) else packing
+        if scenario is None and isinstance(packing, Run):
+            scenario = packing.scenario
+        f = _frame_of(packing, radii=radii, half_extents=half_extents, quaternions=quaternions, types=types)
         positions, radii, half_extents, quaternions, types, ids = (
             f.positions, f.radii, f.half_extents, f.quaternions, f.types, f.ids)
         columns = {**f.columns, **dict(columns or {})}
-        if scenario is None and isinstance(packing, Run) and packing.dir is not None:
-            scenario = Scenario.load(os.path.join(packing.dir, "scenario.resolved.toml"))
     else:
         positions = packing
     native_scenario = _scenario(scenario)._native if scenario is not None else None
@@ -384,11 +424,16 @@ def sweep(campaign: Optional[PathLike] = None, *, scenario: Optional[PathLike] =
           set: Optional[Mapping[str, Any]] = None, out: Optional[PathLike] = None, jobs: Optional[int] = None) -> Sweep:
     """Runs a campaign with ``packsim sweep`` (one process per point, ``jobs`` at a time) and
     returns its table. Give a campaign file, or a scenario file with ``vary`` (key -> values)
-    and ``seeds`` (1..K). Finished points are never run again. Ctrl-C stops every run
-    resumably (call sweep again to continue) and raises KeyboardInterrupt.
+    and/or ``seeds`` (1..K). Finished points are never run again. Ctrl-C stops every run
+    resumably (call sweep again to continue) and raises KeyboardInterrupt. Points that failed
+    are in the table (status, exit_status) and a warning names them.
     """
     if (campaign is None) == (scenario is None):
         raise ValueError("sweep needs a campaign file or scenario= (not both)")
+    if campaign is not None and (vary or seeds):
+        raise ValueError("vary and seeds belong in the campaign file")
+    if scenario is not None and not vary and not seeds:
+        raise ValueError("a sweep of a scenario needs vary= or seeds= (else run it with packsim.run)")
     args = [program(), "sweep", os.fspath(campaign if campaign is not None else scenario)]
     for key, values in (vary or {}).items():
         texts = [toml_value(v) for v in values]
@@ -396,33 +441,49 @@ def sweep(campaign: Optional[PathLike] = None, *, scenario: Optional[PathLike] =
             raise ValueError(f"vary[{key!r}]: a value holding a comma needs a campaign file")
         args += ["--vary", f"{key}={','.join(texts)}"]
     if seeds:
-        args += ["--seeds", str(int(seeds))]
+        args += ["--seeds", str(operator.index(seeds))]
     for key, value in (set or {}).items():
         args += ["--set", f"{key}={toml_value(value)}"]
     if out is not None:
         args += ["--out", os.fspath(out)]
     if jobs is not None:
-        args += ["--jobs", str(int(jobs))]
+        args += ["--jobs", str(operator.index(jobs))]
     code, stdout = _call_program(args, what="sweep", allow=(0, 1))
+    # The program's last line names the table: "table: PATH (N points)".
     table_line = [line for line in stdout.splitlines() if line.startswith("table: ")]
     if not table_line:
         raise RuntimeError("packsim sweep wrote no table:\n" + stdout)
-    table_path = table_line[-1][len("table: "):].split(" (")[0]
-    return Sweep(os.path.dirname(table_path), _read_table(table_path), code)
+    table_path = os.path.abspath(table_line[-1][len("table: "):].rsplit(" (", 1)[0])
+    table = _read_table(table_path)
+    table["dir"] = np.array([os.path.abspath(d) for d in table["dir"]]) if "dir" in table else np.array([])
+    failed = [int(p) for p, c in zip(table.get("point", []), table.get("exit_status", []))
+              if not np.isnan(c) and c not in (0, 130)]
+    if code != 0 or failed:
+        warnings.warn(f"packsim sweep: points {failed} failed (their logs are in {os.path.dirname(table_path)}/logs/)")
+    return Sweep(os.path.dirname(table_path), table, code)
 
 
 def _read_table(path: str) -> Dict[str, np.ndarray]:
+    """table.csv as columns: integers as int64, other numbers float64 (NaN for empty cells),
+    text as str with TOML quoting removed ("box" -> box)."""
     with open(path, newline="", encoding="utf-8") as f:
         rows = list(csv.DictReader(f))
-    names = rows[0].keys() if rows else []
     table = {}
-    for name in names:
+    for name in (rows[0].keys() if rows else []):
         cells = [r[name] for r in rows]
-        try:
-            table[name] = np.array([float(c) if c != "" else np.nan for c in cells])
-        except ValueError:
-            table[name] = np.array(cells)
+        table[name] = _column(cells)
     return table
+
+
+def _column(cells: list) -> np.ndarray:
+    try:
+        return np.array([int(c) for c in cells], dtype=np.int64)
+    except ValueError:
+        pass
+    try:
+        return np.array([float(c) if c != "" else np.nan for c in cells])
+    except ValueError:
+        return np.array([json.loads(c) if len(c) >= 2 and c[0] == c[-1] == '"' else c for c in cells])
 
 
 # --- the programs ----------------------------------------------------------------------------

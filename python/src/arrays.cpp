@@ -1,5 +1,6 @@
 #include "arrays.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -7,8 +8,6 @@
 namespace packsim::python {
 
 namespace {
-
-constexpr double kUnitQuaternionTolerance = 1e-6;
 
 using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using Integers = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
@@ -37,6 +36,9 @@ Doubles rows(const py::object& o, const char* name, std::size_t count, int width
   auto a = Doubles::ensure(o);
   if (!a) throw std::invalid_argument(std::string(name) + " must be an array of numbers");
   if (scalar_ok && a.ndim() == 0) {
+    if (!std::isfinite(*a.data())) {
+      throw std::invalid_argument(std::string(name) + " must be finite (got " + std::to_string(*a.data()) + ")");
+    }
     Doubles b(static_cast<py::ssize_t>(count), nullptr);
     std::fill(b.mutable_data(), b.mutable_data() + count, *a.data());
     return b;
@@ -73,7 +75,9 @@ Integers integers(const py::object& o, const char* name, std::size_t count) {
 
 }  // namespace
 
-py::dict frame_dict(const Snapshot& s, const std::map<std::string, std::vector<double>>& columns) {
+namespace {
+
+py::dict frame_dict_with(const Snapshot& s, const std::vector<std::pair<std::string, const std::vector<double>*>>& columns) {
   const py::ssize_t n = py::ssize_t(s.particles.size());
   py::array_t<std::int64_t> ids(n);
   py::array_t<std::int32_t> types(n);
@@ -94,7 +98,7 @@ py::dict frame_dict(const Snapshot& s, const std::map<std::string, std::vector<d
     radii.mutable_at(i) = p.radius_m;
   }
   py::dict cols;
-  for (const auto& [name, values] : columns) cols[py::str(name)] = vector_array(values);
+  for (const auto& [name, values] : columns) cols[py::str(name)] = vector_array(*values);
   py::dict d;
   d["ids"] = ids;
   d["types"] = types;
@@ -109,10 +113,35 @@ py::dict frame_dict(const Snapshot& s, const std::map<std::string, std::vector<d
   return d;
 }
 
-py::dict frame_dict(const Snapshot& snapshot, const std::vector<ExtraColumn>& columns) {
-  std::map<std::string, std::vector<double>> m;
-  for (const ExtraColumn& c : columns) m[c.name] = c.values;
-  return frame_dict(snapshot, m);
+}  // namespace
+
+py::dict frame_dict(const DumpFrame& frame) {
+  std::vector<std::pair<std::string, const std::vector<double>*>> columns;
+  for (const std::string& name : frame.extra_order) columns.emplace_back(name, &frame.extra.at(name));
+  for (const auto& [name, values] : frame.extra) {  // columns added after reading, if any
+    if (std::find(frame.extra_order.begin(), frame.extra_order.end(), name) == frame.extra_order.end()) {
+      columns.emplace_back(name, &values);
+    }
+  }
+  return frame_dict_with(frame.snapshot, columns);
+}
+
+py::dict frame_dict(const Snapshot& snapshot, const std::vector<ExtraColumn>& extra) {
+  std::vector<std::pair<std::string, const std::vector<double>*>> columns;
+  for (const ExtraColumn& c : extra) columns.emplace_back(c.name, &c.values);
+  return frame_dict_with(snapshot, columns);
+}
+
+PackingArrays packing_arrays(py::object positions, py::object radii, py::object half_extents, py::object quaternions,
+                             py::object types, py::object ids) {
+  PackingArrays a;
+  a.positions = std::move(positions);
+  a.radii = std::move(radii);
+  a.half_extents = std::move(half_extents);
+  a.quaternions = std::move(quaternions);
+  a.types = std::move(types);
+  a.ids = std::move(ids);
+  return a;
 }
 
 Snapshot snapshot_from_arrays(const PackingArrays& a) {
@@ -143,7 +172,7 @@ Snapshot snapshot_from_arrays(const PackingArrays& a) {
     if (has_half) p.half_extents_m = Eigen::Vector3d(half.at(i, 0), half.at(i, 1), half.at(i, 2));
     if (has_q) {
       // Kept exactly as given (a dump round-trips bit for bit), so it must already be a unit
-      // quaternion; 1e-6 admits float Bullet's (unit to about 1e-7).
+      // quaternion, by the dump reader's rule.
       p.orientation = Eigen::Quaterniond(q.at(i, 0), q.at(i, 1), q.at(i, 2), q.at(i, 3));
       const double norm = p.orientation.norm();
       if (norm < 1e-12) throw std::invalid_argument("quaternions: row " + std::to_string(i) + " is zero");
@@ -160,7 +189,8 @@ Snapshot snapshot_from_arrays(const PackingArrays& a) {
     }
   }
   // The box: given, or the particles' bounds grown by their size, as a run's dumps have it.
-  if (!a.box_lo.is_none() && !a.box_hi.is_none()) {
+  if (a.box_lo.is_none() != a.box_hi.is_none()) throw std::invalid_argument("box_lo and box_hi go together: give both or neither");
+  if (!a.box_lo.is_none()) {
     const auto lo = rows(a.box_lo, "box_lo", 3, 0, false), hi = rows(a.box_hi, "box_hi", 3, 0, false);
     s.box_lo_m = Eigen::Vector3d(lo.at(0), lo.at(1), lo.at(2));
     s.box_hi_m = Eigen::Vector3d(hi.at(0), hi.at(1), hi.at(2));
@@ -175,15 +205,46 @@ Snapshot snapshot_from_arrays(const PackingArrays& a) {
   return s;
 }
 
-std::map<std::string, std::vector<double>> columns_from_dict(const py::object& columns, std::size_t count) {
-  std::map<std::string, std::vector<double>> out;
+std::vector<ExtraColumn> columns_from_dict(const py::object& columns, std::size_t count) {
+  std::vector<ExtraColumn> out;
   if (columns.is_none()) return out;
   for (const auto& [key, value] : columns.cast<py::dict>()) {
     const std::string name = py::str(key);
+    const bool one_word = !name.empty() && std::none_of(name.begin(), name.end(), [](unsigned char c) { return c <= ' ' || c == 0x7F; });
+    if (!one_word) throw std::invalid_argument("columns: a column name must be one word with no spaces (got '" + name + "')");
+    for (const char* standard : {"id", "type", "x", "y", "z", "quatw", "quati", "quatj", "quatk", "radius", "shapex",
+                                 "shapey", "shapez"}) {
+      if (name == standard) throw std::invalid_argument("columns: '" + name + "' is a standard column; give it as its own argument");
+    }
     const auto a = rows(py::reinterpret_borrow<py::object>(value), ("columns['" + name + "']").c_str(), count, 0, false);
-    out[name] = std::vector<double>(a.data(), a.data() + count);
+    out.push_back(ExtraColumn{name, std::vector<double>(a.data(), a.data() + count)});
   }
   return out;
+}
+
+void fill_sizes_from_scenario(PackingArrays& a, const ParticlesSpec& particles) {
+  if (!a.radii.is_none() || !a.half_extents.is_none()) return;
+  const std::size_t n = py::len(a.positions);
+  if (particles.shape == ParticleShape::Sphere) {
+    a.radii = py::float_(0.5 * particles.diameter_m);
+    return;
+  }
+  if (a.quaternions.is_none()) {
+    throw std::invalid_argument("quaternions: dice need their orientations (the scenario's particles are cubes)");
+  }
+  Doubles half({py::ssize_t(n), py::ssize_t(3)});
+  std::fill(half.mutable_data(), half.mutable_data() + 3 * n, 0.5 * particles.edge_m);
+  a.half_extents = half;
+}
+
+DumpFrame dump_frame_of(const PackingArrays& a, const py::object& columns) {
+  DumpFrame frame;
+  frame.snapshot = snapshot_from_arrays(a);
+  for (ExtraColumn& c : columns_from_dict(columns, frame.snapshot.particles.size())) {
+    frame.extra_order.push_back(c.name);
+    frame.extra[c.name] = std::move(c.values);
+  }
+  return frame;
 }
 
 }  // namespace packsim::python

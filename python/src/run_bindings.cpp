@@ -56,6 +56,7 @@ void check_precision(const ScenarioSpec& spec) {
 
 py::dict run_into(RunOptions options, ScenarioSpec spec, const std::function<void(int, double)>& progress) {
   check_precision(spec);
+  const std::string source_file = spec.source_file;
   ProgressRelay relay;
   options.observer = &relay;
   options.report = false;
@@ -71,6 +72,10 @@ py::dict run_into(RunOptions options, ScenarioSpec spec, const std::function<voi
   };
   RunOutcome outcome = run_releasing_gil(
       [&options, &spec, &interrupt] { return execute_run(options, std::move(spec), interrupt); }, interrupt, pass_on);
+  if (outcome.result.status == RunStatus::Failed) {
+    throw std::runtime_error("the run in " + outcome.dir + " broke " + outcome.result.failure +
+                             "; nothing of that state was written (summary.json says so)");
+  }
   const std::pair<int, double> last{outcome.result.particles, outcome.result.simulated_s};
   if (progress && last != seen) progress(last.first, last.second);
   py::dict d;
@@ -79,6 +84,8 @@ py::dict run_into(RunOptions options, ScenarioSpec spec, const std::function<voi
   d["exit_status"] = outcome.exit_status;
   d["frame"] = frame_dict(outcome.result.final_snapshot, analysis_columns(outcome.analysis));
   d["analysis_json"] = analysis_json(outcome.analysis).dump();
+  d["resolved_toml"] = outcome.resolved_toml;
+  d["source_file"] = source_file;
   return d;
 }
 

@@ -36,6 +36,10 @@ void install_signal_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+// A write past a file-size limit (ulimit -f) fails with EFBIG and is reported, instead of
+// SIGXFSZ killing the program with nothing said.
+void ignore_file_size_signal() { std::signal(SIGXFSZ, SIG_IGN); }
+
 // Float and double Bullet cannot share a binary: a scenario asking for the other precision
 // is handed, with the same arguments, to the sibling program built against it.
 [[noreturn]] void hand_to_sibling(const char* precision, char** argv) {
@@ -57,6 +61,7 @@ std::vector<packsim::Override> parse_overrides(const std::vector<std::string>& s
 }  // namespace
 
 int main(int argc, char** argv) {
+  ignore_file_size_signal();
   CLI::App app{"packsim: drop spheres and dice into containers with Bullet, and see whether they crystallise.\n"
                "Scenario keys and units: scenarios/README.md."};
   app.set_version_flag("--version", std::string("packsim ") + PACKSIM_VERSION + " (Bullet " +

@@ -44,6 +44,12 @@ double particle_mass_kg(const ParticlesSpec& p, const MaterialSpec& m) {
   return m.density_kg_per_m3 * volume;
 }
 
+double particle_volume_m3(const ParticlesSpec& p) {
+  MaterialSpec unit_density;
+  unit_density.density_kg_per_m3 = 1.0;
+  return particle_mass_kg(p, unit_density);
+}
+
 double bounding_radius_m(const ParticlesSpec& p) {
   return p.shape == ParticleShape::Sphere ? 0.5 * p.diameter_m : 0.5 * std::sqrt(3.0) * p.edge_m;
 }

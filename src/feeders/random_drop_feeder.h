@@ -43,6 +43,8 @@ double bounding_radius_m(const ParticlesSpec& particles);
 
 // Mass of one particle of the given material (a rounded cube's exact volume).
 double particle_mass_kg(const ParticlesSpec& particles, const MaterialSpec& material);
+// The volume of one particle (m^3): its mass at a density of 1 kg/m^3, the one formula.
+double particle_volume_m3(const ParticlesSpec& particles);
 ContactMaterial contact_material(const MaterialSpec& material);
 
 }  // namespace packsim

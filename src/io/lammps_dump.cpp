@@ -1,9 +1,14 @@
 #include "io/lammps_dump.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <sstream>
+#include <set>
 #include <stdexcept>
+
+#include "io/printable_text.h"
 
 namespace packsim {
 
@@ -76,43 +81,123 @@ struct LineReader {
 
 }  // namespace
 
+namespace {
+
+// Limits of a sound dump: ids and types are ints from 1; a quaternion is a unit one
+// (kUnitQuaternionTolerance); sizes are metres, so 1 km is a wrong unit.
+constexpr double kMaxId = 2147483647.0;
+constexpr double kMaxParticleSizeM = 1000.0;
+constexpr long long kMaxAtoms = 1000000000;
+
+std::string quoted(const std::string& word) { return "'" + printable(word, 40) + "'"; }
+
+// A whole-word integer ("12", not "12abc", "1e3" or "1.5").
+bool parse_integer(const std::string& text, long long& out) {
+  if (text.empty() || text.size() > 20) return false;
+  std::size_t i = text[0] == '-' || text[0] == '+' ? 1 : 0;
+  if (i == text.size()) return false;
+  for (std::size_t k = i; k < text.size(); ++k) {
+    if (text[k] < '0' || text[k] > '9') return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtoll(text.c_str(), &end, 10);
+  return errno == 0 && end == text.c_str() + text.size();
+}
+
+// The whitespace-separated words of a line.
+std::vector<std::string> words_of(const std::string& line) {
+  std::vector<std::string> words;
+  std::istringstream in(line);
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+// A finite number filling the whole word (a NUL or junk after the digits is no number).
+double number_in(const std::string& word, const std::string& column, const std::string& name, int line) {
+  char* end = nullptr;
+  const double v = std::strtod(word.c_str(), &end);
+  if (end == word.c_str() || end != word.c_str() + word.size()) {
+    fail(name, line, "column '" + printable(column, 40) + "' is not a number: " + quoted(word));
+  }
+  if (!std::isfinite(v)) fail(name, line, "column '" + printable(column, 40) + "' is not finite: " + quoted(word));
+  return v;
+}
+
+// The standard columns of one row, checked: a particle packsim and OVITO can use.
+ParticleRecord particle_of(const std::vector<double>& values, const int (&ci)[13], const std::string& name, int line) {
+  auto get = [&](int idx, double fallback) { return idx >= 0 ? values[size_t(idx)] : fallback; };
+  const double id = get(ci[0], 0), type = get(ci[1], 1);
+  if (!(id >= 1 && id <= kMaxId && id == std::floor(id))) {
+    fail(name, line, "id must be an integer 1 ... 2147483647 (got " + printable(std::to_string(id), 40) + ")");
+  }
+  if (!(type >= 1 && type <= kMaxId && type == std::floor(type))) {
+    fail(name, line, "type must be an integer >= 1, the material index (got " + printable(std::to_string(type), 40) + ")");
+  }
+  ParticleRecord p;
+  p.id = int(id);
+  p.type = int(type);
+  p.position_m = {get(ci[2], 0), get(ci[3], 0), get(ci[4], 0)};
+  p.orientation = Eigen::Quaterniond(get(ci[5], 1), get(ci[6], 0), get(ci[7], 0), get(ci[8], 0));
+  if (!(std::abs(p.orientation.norm() - 1) <= kUnitQuaternionTolerance)) {
+    fail(name, line, "the quaternion (quatw quati quatj quatk) must be a unit one (its norm is " +
+                         std::to_string(p.orientation.norm()) + ")");
+  }
+  p.radius_m = get(ci[9], 0);
+  p.half_extents_m = {get(ci[10], 0), get(ci[11], 0), get(ci[12], 0)};
+  const double sizes[] = {p.radius_m, p.half_extents_m.x(), p.half_extents_m.y(), p.half_extents_m.z()};
+  for (double size_m : sizes) {
+    if (!(size_m >= 0 && size_m <= kMaxParticleSizeM)) {
+      fail(name, line, "radius and shapex/y/z must be 0 ... 1000 m (got " + std::to_string(size_m) + ")");
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
 std::vector<DumpFrame> read_lammps_dump(std::istream& in, const std::string& name) {
   std::vector<DumpFrame> frames;
   LineReader r{in, name};
   std::string line;
   while (r.next(line)) {
     if (line.empty()) continue;
-    if (line.rfind("ITEM: TIMESTEP", 0) != 0) fail(name, r.line_no, "expected 'ITEM: TIMESTEP', found '" + line + "'");
+    if (line.rfind("ITEM: TIMESTEP", 0) != 0) fail(name, r.line_no, "expected 'ITEM: TIMESTEP', found " + quoted(line));
     DumpFrame frame;
-    frame.snapshot.step = std::stoll(r.expect("a timestep"));
+    const std::string step = r.expect("a timestep");
+    long long step_value = 0;
+    if (!parse_integer(words_of(step).size() == 1 ? words_of(step)[0] : step, step_value)) {
+      fail(name, r.line_no, "the timestep must be an integer (got " + quoted(step) + ")");
+    }
+    frame.snapshot.step = step_value;
     if (r.expect("ITEM: NUMBER OF ATOMS").rfind("ITEM: NUMBER OF ATOMS", 0) != 0)
       fail(name, r.line_no, "expected 'ITEM: NUMBER OF ATOMS'");
+    const std::string count_text = r.expect("an atom count");
     long long count = -1;
-    try {
-      count = std::stoll(r.expect("an atom count"));
-    } catch (const std::exception&) {
-      fail(name, r.line_no, "atom count is not a number");
+    if (!parse_integer(words_of(count_text).size() == 1 ? words_of(count_text)[0] : count_text, count)) {
+      fail(name, r.line_no, "the atom count must be an integer (got " + quoted(count_text) + ")");
     }
-    if (count < 0) fail(name, r.line_no, "negative atom count");
+    if (count < 0 || count > kMaxAtoms) fail(name, r.line_no, "the atom count must be 0 ... 1000000000 (got " + std::to_string(count) + ")");
     if (r.expect("ITEM: BOX BOUNDS").rfind("ITEM: BOX BOUNDS", 0) != 0)
       fail(name, r.line_no, "expected 'ITEM: BOX BOUNDS'");
     for (int k = 0; k < 3; ++k) {
-      std::istringstream b(r.expect("box bounds"));
-      b >> frame.snapshot.box_lo_m[k] >> frame.snapshot.box_hi_m[k];
-      if (!b) fail(name, r.line_no, "box bounds need two numbers");
+      // lo hi, and a tilt factor in a triclinic box (LAMMPS writes it; packsim ignores it).
+      const std::vector<std::string> bounds = words_of(r.expect("box bounds"));
+      if (bounds.size() != 2 && bounds.size() != 3) fail(name, r.line_no, "box bounds need two numbers (lo hi)");
+      frame.snapshot.box_lo_m[k] = number_in(bounds[0], "box bounds", name, r.line_no);
+      frame.snapshot.box_hi_m[k] = number_in(bounds[1], "box bounds", name, r.line_no);
     }
     const std::string header = r.expect("ITEM: ATOMS");
     if (header.rfind("ITEM: ATOMS", 0) != 0) fail(name, r.line_no, "expected 'ITEM: ATOMS ...'");
-    std::vector<std::string> columns;
-    {
-      std::istringstream h(header.substr(11));
-      for (std::string c; h >> c;) columns.push_back(c);
-    }
+    const std::vector<std::string> columns = words_of(header.substr(11));
     auto column_index = [&](const std::string& c) -> int {
       for (size_t i = 0; i < columns.size(); ++i)
         if (columns[i] == c) return int(i);
       return -1;
     };
+    for (size_t i = 0; i < columns.size(); ++i) {
+      if (column_index(columns[i]) != int(i)) fail(name, r.line_no, "column " + quoted(columns[i]) + " is named twice");
+    }
     for (const char* required : {"id", "x", "y", "z"}) {
       if (column_index(required) < 0)
         fail(name, r.line_no, std::string("missing column '") + required + "'");
@@ -121,7 +206,10 @@ std::vector<DumpFrame> read_lammps_dump(std::istream& in, const std::string& nam
     for (size_t i = 0; i < columns.size(); ++i) {
       bool standard = false;
       for (const char* c : kStandardColumns) standard |= columns[i] == c;
-      if (!standard) extra_columns.push_back(int(i));
+      if (!standard) {
+        extra_columns.push_back(int(i));
+        frame.extra_order.push_back(columns[i]);
+      }
     }
     const int ci[13] = {column_index("id"),    column_index("type"),   column_index("x"),
                         column_index("y"),     column_index("z"),      column_index("quatw"),
@@ -129,26 +217,17 @@ std::vector<DumpFrame> read_lammps_dump(std::istream& in, const std::string& nam
                         column_index("radius"), column_index("shapex"), column_index("shapey"),
                         column_index("shapez")};
     std::vector<double> values(columns.size());
+    std::set<int> ids;
     for (long long a = 0; a < count; ++a) {
-      std::istringstream row(r.expect("an atom row"));
-      for (size_t i = 0; i < columns.size(); ++i) {
-        std::string word;
-        if (!(row >> word)) fail(name, r.line_no, "row has " + std::to_string(i) + " values, header has " + std::to_string(columns.size()));
-        char* end = nullptr;
-        values[i] = std::strtod(word.c_str(), &end);
-        if (end == word.c_str() || *end != '\0') fail(name, r.line_no, "column '" + columns[i] + "' is not a number: '" + word + "'");
-        if (!std::isfinite(values[i])) fail(name, r.line_no, "column '" + columns[i] + "' is not finite: '" + word + "'");
+      const std::vector<std::string> row = words_of(r.expect("an atom row"));
+      if (row.size() != columns.size()) {
+        fail(name, r.line_no, "row has " + std::to_string(row.size()) + " values, header has " + std::to_string(columns.size()));
       }
-      auto get = [&](int idx, double fallback) { return idx >= 0 ? values[idx] : fallback; };
-      ParticleRecord p;
-      p.id = int(get(ci[0], 0));
-      p.type = int(get(ci[1], 1));
-      p.position_m = {get(ci[2], 0), get(ci[3], 0), get(ci[4], 0)};
-      p.orientation = Eigen::Quaterniond(get(ci[5], 1), get(ci[6], 0), get(ci[7], 0), get(ci[8], 0));
-      p.radius_m = get(ci[9], 0);
-      p.half_extents_m = {get(ci[10], 0), get(ci[11], 0), get(ci[12], 0)};
+      for (size_t i = 0; i < columns.size(); ++i) values[i] = number_in(row[i], columns[i], name, r.line_no);
+      const ParticleRecord p = particle_of(values, ci, name, r.line_no);
+      if (!ids.insert(p.id).second) fail(name, r.line_no, "id " + std::to_string(p.id) + " appears twice in the frame");
       frame.snapshot.particles.push_back(p);
-      for (int e : extra_columns) frame.extra[columns[e]].push_back(values[e]);
+      for (int e : extra_columns) frame.extra[columns[size_t(e)]].push_back(values[size_t(e)]);
     }
     frames.push_back(std::move(frame));
   }

@@ -28,7 +28,12 @@ void write_lammps_frame(std::ostream& out, const Snapshot& snapshot,
 struct DumpFrame {
   Snapshot snapshot;
   std::map<std::string, std::vector<double>> extra;
+  std::vector<std::string> extra_order;  // the extra columns' names in the file's order
 };
+
+// A quaternion in a dump (or given to packsim) must be a unit one to this: other programs
+// write six digits, float Bullet is unit to about 1e-7. It is kept as written, not normalised.
+inline constexpr double kUnitQuaternionTolerance = 1e-3;
 std::vector<DumpFrame> read_lammps_dump(std::istream& in, const std::string& name);
 
 }  // namespace packsim

@@ -88,9 +88,59 @@ void flatten(const toml::table& t, const std::string& prefix, std::vector<std::p
   }
 }
 
-void expand(Campaign& c, const std::vector<std::vector<std::string>>& values, const std::vector<std::uint64_t>& seeds) {
+// Most points a campaign may have: a grid past this is a typo (seeds = 1e9), not a study.
+constexpr std::size_t kMaxCampaignPoints = 100000;
+
+// A seed as written in a campaign, a --vary list or a --set: a non-negative integer.
+std::uint64_t seed_value(const std::string& text, const SourceLoc& where, const std::string& key) {
+  std::size_t used = 0;
+  long long v = -1;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || v < 0) bad(where, key, key + ": expected a non-negative integer seed (got " + text + ")");
+  return std::uint64_t(v);
+}
+
+// Where each point's seed comes from: the seeds list (`seeds`, --seeds), or a varied `seed`
+// ([vary] seed, --vary seed=), or a fixed one ([set] seed, --set seed=), else the scenario's
+// own. Naming it in two of these places is refused, so the seed a table records is the seed
+// its run used. Then every point is made: the vary keys' combinations, seeds fastest.
+void finish(Campaign& c, std::vector<std::vector<std::string>> values, std::vector<std::uint64_t> seeds,
+            const SourceLoc& seeds_where) {
+  const SourceLoc where = seeds.empty() ? SourceLoc{c.scenario_path, 0, 0, ""} : seeds_where;
+  for (size_t k = 0; k < c.vary_keys.size(); ++k) {
+    if (c.vary_keys[k] != "seed") continue;
+    if (!seeds.empty()) bad(where, "seed", "seeds are given twice: as a seeds list and as a varied seed; give one");
+    for (const std::string& v : values[k]) seeds.push_back(seed_value(v, SourceLoc{"vary", 0, 0, ""}, "vary.seed"));
+    c.vary_keys.erase(c.vary_keys.begin() + std::ptrdiff_t(k));
+    values.erase(values.begin() + std::ptrdiff_t(k));
+    break;
+  }
+  for (size_t k = 0; k < c.fixed.size(); ++k) {
+    if (c.fixed[k].key != "seed") continue;
+    if (!seeds.empty()) {
+      bad(SourceLoc{"--set", 0, 0, "seed=" + c.fixed[k].value}, "seed",
+          "seed is set for every point (" + c.fixed[k].value + ") and also given as seeds or a varied seed; give one");
+    }
+    seeds.push_back(seed_value(c.fixed[k].value, SourceLoc{"--set", 0, 0, "seed=" + c.fixed[k].value}, "seed"));
+    c.fixed.erase(c.fixed.begin() + std::ptrdiff_t(k));
+    break;
+  }
+  // The scenario's own seed (reading it also checks the scenario exists and parses).
+  if (seeds.empty()) seeds.push_back(read_scenario(c.scenario_path, c.fixed).seed);
+
   size_t total = seeds.size();
-  for (const auto& v : values) total *= v.size();
+  for (const auto& v : values) {
+    total *= v.size();
+    if (total > kMaxCampaignPoints) break;
+  }
+  if (total > kMaxCampaignPoints) {
+    bad(where, "seeds", "the campaign would have more than " + std::to_string(kMaxCampaignPoints) +
+                            " points (seeds times every combination of the varied values); split it");
+  }
   for (size_t i = 0; i < total; ++i) {
     CampaignPoint p;
     p.index = int(i);
@@ -119,7 +169,7 @@ std::vector<Override> Campaign::overrides(const CampaignPoint& p) const {
   return all;
 }
 
-Campaign read_campaign(const std::string& path) {
+Campaign read_campaign(const std::string& path, const std::vector<Override>& extra_sets) {
   const CampaignFile file(path);
   const toml::table& root = file.root();
   Campaign c;
@@ -142,7 +192,10 @@ Campaign read_campaign(const std::string& path) {
   std::vector<std::uint64_t> seeds;
   if (const toml::node* s = root.get("seeds")) {
     if (const auto* k = s->as_integer()) {
-      if (k->get() < 1) bad(file.at(s->source()), "seeds", "expected a count >= 1 or a list of seeds (got " + toml_text(*s) + ")");
+      if (k->get() < 1 || std::size_t(k->get()) > kMaxCampaignPoints) {
+        bad(file.at(s->source()), "seeds", "expected a count 1 ... " + std::to_string(kMaxCampaignPoints) +
+                                               " or a list of seeds (got " + toml_text(*s) + ")");
+      }
       for (std::int64_t i = 1; i <= k->get(); ++i) seeds.push_back(std::uint64_t(i));
     } else if (const auto* a = s->as_array()) {
       for (const toml::node& e : *a) {
@@ -177,16 +230,14 @@ Campaign read_campaign(const std::string& path) {
     flatten(*t, "", keys);
     for (const auto& [key, node] : keys) c.fixed.push_back(Override{key, toml_text(*node)});
   }
-  if (seeds.empty()) {
-    // The scenario's own seed: read it (also checks the scenario exists and parses).
-    seeds.push_back(read_scenario(c.scenario_path, c.fixed).seed);
-  }
-  expand(c, values, seeds);
+  c.fixed.insert(c.fixed.end(), extra_sets.begin(), extra_sets.end());
+  const toml::node* seeds_node = root.get("seeds");
+  finish(c, std::move(values), std::move(seeds), seeds_node ? file.at(seeds_node->source()) : SourceLoc{path, 0, 0, ""});
   return c;
 }
 
 Campaign campaign_from_arguments(const std::string& scenario_path, const std::vector<std::string>& vary, int seeds,
-                                 const std::string& out_dir) {
+                                 const std::string& out_dir, const std::vector<Override>& extra_sets) {
   Campaign c;
   c.scenario_path = scenario_path;
   c.out_dir = out_dir.empty() ? (fs::path("runs") / (fs::path(scenario_path).stem().string() + "-sweep")).string() : out_dir;
@@ -201,10 +252,14 @@ Campaign campaign_from_arguments(const std::string& scenario_path, const std::ve
     c.vary_keys.push_back(o.key);
     values.push_back(list);
   }
+  if (seeds < 0 || std::size_t(seeds) > kMaxCampaignPoints) {
+    bad(SourceLoc{"--seeds", 0, 0, ""}, "--seeds",
+        "--seeds: expected 1 ... " + std::to_string(kMaxCampaignPoints) + " (got " + std::to_string(seeds) + ")");
+  }
   std::vector<std::uint64_t> seed_list;
   for (int i = 1; i <= seeds; ++i) seed_list.push_back(std::uint64_t(i));
-  if (seed_list.empty()) seed_list.push_back(read_scenario(scenario_path).seed);
-  expand(c, values, seed_list);
+  c.fixed = extra_sets;
+  finish(c, std::move(values), std::move(seed_list), SourceLoc{"--seeds", 0, 0, ""});
   return c;
 }
 

@@ -39,12 +39,18 @@ struct Campaign {
 };
 
 // Reads a campaign file; throws InputError (file:line:column, key, expected and found).
-Campaign read_campaign(const std::string& path);
+// `extra_sets` (the command line's --set) are applied after the file's [set].
+//
+// A point's seed comes from exactly one place: the seeds list (`seeds`, --seeds K), a varied
+// `seed` ([vary] seed = [...], --vary seed=1,2), or a fixed one ([set] seed = 7, --set seed=7);
+// without any, the scenario's own. Two of these at once is bad input. The seed a point records
+// (and table.csv shows) is the one its run is given.
+Campaign read_campaign(const std::string& path, const std::vector<Override>& extra_sets = {});
 
 // The command-line form: `vary` items are "KEY=v1,v2,..." (TOML values; a value holding a
-// comma, like an array, needs the campaign file). seeds <= 0: the scenario's own seed.
+// comma, like an array, needs the campaign file). seeds <= 0: no seeds list.
 Campaign campaign_from_arguments(const std::string& scenario_path, const std::vector<std::string>& vary, int seeds,
-                                 const std::string& out_dir);
+                                 const std::string& out_dir, const std::vector<Override>& extra_sets = {});
 
 // Every point's scenario read and prepared, as packsim run would (bad input throws, naming
 // the point), so a campaign fails before it starts rather than at point 37.

@@ -42,6 +42,22 @@ void resolve_defaults(ScenarioSpec& s, const Container& c) {
   }
 }
 
+// Densest packings: spheres at pi / sqrt(18) (Kepler's bound, proved by Hales 2005); cubes
+// can fill space whole.
+constexpr double kDensestSphereFraction = 0.74048048969306104;
+
+// More particles than fit below the rim, at the densest packing there is, is no experiment.
+void check_capacity(const ScenarioSpec& s, const Container& c, Diagnostics& diag) {
+  const double fraction = s.particles.shape == ParticleShape::Sphere ? kDensestSphereFraction : 1.0;
+  const double most = fraction * c.volume_below_m3(c.rim_height_m()) / particle_volume_m3(s.particles);
+  if (double(s.particles.count) > most) {
+    diag.error(location_of(s, "particles.count"), "particles.count",
+               "must be <= " + fmt(std::floor(most)) + ", the particles that fit below the rim at the densest packing (" +
+                   fmt(fraction) + " of the container's " + fmt(c.volume_below_m3(c.rim_height_m())) + " m^3) (got " +
+                   std::to_string(s.particles.count) + ")");
+  }
+}
+
 void check_feed_fits(const ScenarioSpec& s, const Container& c, Diagnostics& diag) {
   const double br = bounding_radius_m(s.particles);
   const double clearance = br + s.feed.clearance_m;
@@ -88,6 +104,7 @@ PreparedRun prepare_run(ScenarioSpec spec) {
   }
   resolve_defaults(spec, *container);
   check_feed_fits(spec, *container, diag);
+  if (diag.empty()) check_capacity(spec, *container, diag);  // a particle that does not fit says so first
   if (!diag.empty()) throw InputError{diag};
   return PreparedRun{std::move(spec), std::move(*container)};
 }

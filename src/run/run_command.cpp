@@ -16,6 +16,9 @@
 #include "run/prepare_run.h"
 #include "run/progress_line.h"
 #include "run/run_directory.h"
+#include "run/run_lock.h"
+#include "run/cost_estimate.h"
+#include "run/output_file.h"
 #include "run/run_driver.h"
 #include "io/atomic_file.h"
 #include "io/lammps_dump.h"
@@ -111,9 +114,7 @@ std::optional<IdealLattice> trajectory_lattice(const std::vector<Snapshot>& fram
 }
 
 void check_writable(const std::optional<std::string>& path, bool force, const char* option) {
-  if (path && std::filesystem::exists(*path) && !force) {
-    bad_input(option, option, std::string(option) + ": '" + *path + "' exists; use --force to replace it");
-  }
+  if (path) check_output_file(*path, force, option);
 }
 
 }  // namespace
@@ -162,6 +163,14 @@ int analyze_command(const AnalyzeOptions& options, ScenarioSpec spec) {
 int validate_command(ScenarioSpec spec) {
   const PreparedRun run = prepare_run(std::move(spec));
   describe(run);
+  const CostEstimate cost = estimate_cost(run);
+  std::printf("cost: at most %lld steps (stop.time / solver.timestep), roughly %s to %s of wall time on one core\n",
+              static_cast<long long>(cost.max_steps), duration_text(cost.wall_low_s).c_str(),
+              duration_text(cost.wall_high_s).c_str());
+  if (cost.likely_wall_s() > 3600) {
+    std::fprintf(stderr, "packsim validate: warning: this run is likely to take more than an hour (about %s)\n",
+                 duration_text(cost.likely_wall_s()).c_str());
+  }
   std::printf("ok\n");
   return kExitOk;
 }
@@ -206,11 +215,15 @@ RunOutcome execute_run(const RunOptions& options, ScenarioSpec spec, const std::
   RunOutcome outcome;
   outcome.dir = resuming ? *options.resume_dir : choose_run_directory(options.out, options.scenario_path, options.force);
   const std::string& dir = outcome.dir;
+  // One writer at a time: a folder another run is writing is neither replaced nor resumed.
+  refuse_if_being_written(dir);
   const std::optional<CheckpointFile> checkpoint =
       resuming ? std::optional<CheckpointFile>(checkpoint_to_resume(dir, run.spec)) : std::nullopt;
   const std::string resolved = write_resolved_toml(run.spec);
+  outcome.resolved_toml = resolved;
   const std::unique_ptr<RunExtension> extension = options.extension ? options.extension(run, dir) : nullptr;
   if (!resuming) create_run_directory(dir, options.force);
+  const RunLock lock(dir);
 
   RunWriter writer(dir, run.spec, resolved, checkpoint ? &*checkpoint : nullptr);
   ProgressLine progress(options.report);
@@ -237,6 +250,13 @@ RunOutcome execute_run(const RunOptions& options, ScenarioSpec spec, const std::
   info.resolved_toml = resolved;
   info.wall_seconds = writer.wall_seconds();
   info.exit_status = result.status == RunStatus::Interrupted ? kExitInterrupted : kExitOk;
+  outcome.wall_seconds = info.wall_seconds;
+  if (result.status == RunStatus::Failed) {
+    // Nothing of the broken state is analysed or written; the last checkpoint is kept.
+    info.exit_status = outcome.exit_status = kExitInternal;
+    writer.finish_failed(result, info);
+    return outcome;
+  }
   outcome.analysis = analyze_packing(result.final_snapshot, run.spec, run.container);
   if (alignment) {
     alignment->finish(result.final_snapshot, outcome.analysis);
@@ -258,9 +278,17 @@ int run_command(const RunOptions& options, ScenarioSpec spec, const std::atomic<
   const RunOutcome outcome = execute_run(options, std::move(spec), interrupt);
   const RunResult& result = outcome.result;
   const PackingAnalysis& analysis = outcome.analysis;
+  if (result.status == RunStatus::Failed) {
+    std::fprintf(stderr, "packsim: error: the run broke %s; stopped with nothing written of that state (%s/summary.json "
+                 "says so%s)\n", result.failure.c_str(), outcome.dir.c_str(),
+                 std::filesystem::exists(checkpoint_path(outcome.dir)) ? "; checkpoint.txt holds the last sound state" : "");
+    return outcome.exit_status;
+  }
   if (result.status == RunStatus::Interrupted) {
-    std::fprintf(stderr, "interrupted at t = %.6g s: wrote a consistent packing.dump of the %d particles fed so far\n",
-                 result.simulated_s, result.particles);
+    std::fprintf(stderr,
+                 "interrupted at t = %.6g s: wrote a consistent packing.dump of the %d particles fed so far; "
+                 "packsim run --resume %s continues the run\n",
+                 result.simulated_s, result.particles, outcome.dir.c_str());
   }
   std::printf("placed %d of %d particles | simulated %.6g s (%.6g s skipped while idle, %lld steps) | wall %.3g s | %s\n",
               result.particles, count, result.simulated_s, result.skipped_s,

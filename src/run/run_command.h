@@ -57,6 +57,7 @@ struct RunOutcome {
   double wall_seconds = 0;
   int exit_status = kExitOk;
   bool alignment_tracked = false;  // dice: alignment.csv, dice_alignment.csv, healing.csv
+  std::string resolved_toml;       // scenario.resolved.toml
   std::string extension_files;  // " frames/ movie.mp4": what the extension wrote
 };
 

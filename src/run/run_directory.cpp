@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "run/output_file.h"
 #include "scenario/diagnostics.h"
 
 namespace fs = std::filesystem;
@@ -16,14 +17,19 @@ namespace {
   throw InputError{d};
 }
 
-}  // namespace
-
-bool is_packsim_run_directory(const std::string& dir) {
-  return fs::exists(fs::path(dir) / "summary.json") || fs::exists(fs::path(dir) / "scenario.resolved.toml");
+// A folder `dir` can be made: the nearest folder that exists on the way to it takes new
+// entries (a name under a file, a read-only or virtual file system are bad input, not a
+// filesystem error after the run has started).
+void check_creatable(const std::string& dir) {
+  fs::path ancestor = fs::absolute(dir).parent_path();
+  while (!ancestor.empty() && !fs::exists(ancestor) && ancestor != ancestor.root_path()) ancestor = ancestor.parent_path();
+  if (!fs::is_directory(ancestor)) refuse("cannot create '" + dir + "': '" + ancestor.string() + "' is not a folder");
+  if (!folder_is_writable(ancestor.string())) {
+    refuse("cannot create '" + dir + "': folder '" + ancestor.string() + "' is not writable");
+  }
 }
 
-std::string choose_run_directory(const std::optional<std::string>& out, const std::string& scenario_path,
-                                 bool force) {
+std::string pick_run_directory(const std::optional<std::string>& out, const std::string& scenario_path, bool force) {
   if (out) {
     const fs::path p(*out);
     if (!fs::exists(p)) return *out;
@@ -42,6 +48,19 @@ std::string choose_run_directory(const std::optional<std::string>& out, const st
     const std::string candidate = base + "." + std::to_string(n);
     if (!fs::exists(candidate)) return candidate;
   }
+}
+
+}  // namespace
+
+bool is_packsim_run_directory(const std::string& dir) {
+  return fs::exists(fs::path(dir) / "summary.json") || fs::exists(fs::path(dir) / "scenario.resolved.toml");
+}
+
+std::string choose_run_directory(const std::optional<std::string>& out, const std::string& scenario_path,
+                                 bool force) {
+  const std::string dir = pick_run_directory(out, scenario_path, force);
+  check_creatable(dir);
+  return dir;
 }
 
 void create_run_directory(const std::string& dir, bool force) {

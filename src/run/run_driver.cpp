@@ -22,6 +22,7 @@ const char* to_string(RunStatus s) {
     case RunStatus::TimeLimit: return "time_limit";
     case RunStatus::Interrupted: return "interrupted";
     case RunStatus::ContainerFull: return "container_full";
+    case RunStatus::Failed: return "failed";
   }
   return "?";
 }
@@ -133,6 +134,26 @@ FreezeSettings freeze_settings(const ScenarioSpec& spec, const Container& contai
   return f;
 }
 
+// The most kinetic energy one particle can hold in a sound run, with the heaviest material:
+// its fall from the release height to the container's lowest point, and the speed of its
+// throw (feed.speed, plus feed.spin times its size, which over-counts the spin's energy), of a
+// balance kick and of the shaking walls (twice their peak speed, a bounce off a wall moving
+// towards it); at least its fall through its own size under 9.81 m/s^2, so that a scene with
+// neither gravity nor throws has room for contact pushes.
+double energy_budget_per_body_j(const ScenarioSpec& spec, const Container& container) {
+  constexpr double kTwoPi = 6.283185307179586;
+  double mass_kg = 0;
+  for (const MaterialSpec& m : spec.materials) mass_kg = std::max(mass_kg, particle_mass_kg(spec.particles, m));
+  const double size_m = particle_size_m(spec.particles);
+  const double drop_m = spec.feed.height_m.value() - container.bounds_m().lo.z() + size_m;
+  const double wall_speed_m_per_s =
+      spec.vibration.amplitude_m ? 2 * kTwoPi * spec.vibration.frequency_hz * *spec.vibration.amplitude_m : 0.0;
+  const double speed_m_per_s = spec.feed.speed_m_per_s + spec.feed.spin_rad_per_s * size_m +
+                               spec.solver.balance_kick_m_per_s + wall_speed_m_per_s;
+  const double budget_j = mass_kg * (std::abs(spec.gravity_m_per_s2) * drop_m + 0.5 * speed_m_per_s * speed_m_per_s);
+  return std::max(budget_j, mass_kg * 9.81 * size_m);
+}
+
 // Everything the time loop carries from one iteration to the next besides the World, the
 // feeder's random state and the freezer: what a checkpoint must hold.
 struct LoopState {
@@ -221,7 +242,8 @@ class Loop {
         freezer_(freeze_settings(run.spec, run.container)),
         wall_motion_(run.spec.vibration),
         dt_(run.spec.solver.timestep_s),
-        size_m_(particle_size_m(run.spec.particles)) {
+        size_m_(particle_size_m(run.spec.particles)),
+        energy_per_body_j_(energy_budget_per_body_j(run.spec, run.container)) {
     add_container_walls(world_, container_, spec_.container);
     s_.next_frame_s = spec_.output.trajectory_interval_s > 0 ? 0.0 : kNever;
     s_.next_render_s = spec_.render.interval_s.value_or(0.0) > 0 ? 0.0 : kNever;
@@ -241,6 +263,7 @@ class Loop {
     const int checkpoint_every = spec_.output.checkpoint_every;
     const double half_step = 0.5 * dt_;
     RunStatus status = RunStatus::Settled;
+    if (s_.steps == 0 && s_.batches == 0 && checkpoint_every > 0) offer_start_state();
 
     while (true) {
       if (interrupt_ && interrupt_->load()) {
@@ -258,7 +281,10 @@ class Loop {
         s_.next_feed_s += spec_.feed.interval_s;
       }
       if (s_.t_s >= s_.next_sample_s - half_step) {
-        sample();
+        if (!sample()) {
+          status = RunStatus::Failed;
+          break;
+        }
         s_.next_sample_s += ts_every;
       }
       if (s_.t_s >= s_.next_frame_s - half_step) {
@@ -310,7 +336,8 @@ class Loop {
       }
     }
     if (status == RunStatus::Settled && s_.container_full) status = RunStatus::ContainerFull;
-    sample();  // the final state always ends the series
+    // The final state always ends the series (a broken one has been checked already).
+    if (status != RunStatus::Failed && !sample()) status = RunStatus::Failed;
 
     RunResult r;
     r.status = status;
@@ -326,11 +353,15 @@ class Loop {
     r.thaws = freezer_.thaws();
     r.balanced_holds = freezer_.balanced_holds();
     r.balance_kicks = freezer_.balance_kicks();
+    r.failure = failure_;
     return r;
   }
 
  private:
   static constexpr double kNever = std::numeric_limits<double>::infinity();
+  // A sound run stays far below its energy budget (a landing converts potential energy it
+  // already counts); a solver blow-up passes it by orders of magnitude within a few steps.
+  static constexpr double kEnergyMargin = 10;
 
   // The run goes on from its own saved state, exactly as a run resumed from the file would.
   void checkpoint_pass() {
@@ -344,6 +375,19 @@ class Loop {
     sections["world"] = world_.save_state();
     observer_.on_checkpoint([&sections] { return join_sections(sections); });
     restore(sections);
+  }
+
+  // The empty container's state, as a checkpoint would hold it: what a run stopped before its
+  // first checkpoint pass continues from.
+  void offer_start_state() {
+    observer_.on_start([this] {
+      std::map<std::string, std::string> sections;
+      sections["loop"] = s_.save();
+      sections["feeder"] = feeder_.save_state();
+      sections["freezer"] = freezer_.save_state();
+      sections["world"] = world_.save_state();
+      return join_sections(sections);
+    });
   }
 
   void restore(const std::string& state) { restore(split_sections(state)); }
@@ -396,7 +440,8 @@ class Loop {
     return world_.body_count() < spec_.particles.count;
   }
 
-  void sample() {
+  // Samples the time series; false (with failure_ set) when the state has broken.
+  bool sample() {
     TimeseriesRow row;
     row.t_s = s_.t_s;
     row.particles = world_.body_count();
@@ -407,7 +452,35 @@ class Loop {
     for (BodyId id = 0; id < world_.body_count(); ++id) row.eg += (world_.position_m(id).z() - wall_z - z0) / size_m_;
     row.awake = world_.awake_count();
     row.steps = s_.steps;
+    if (!state_is_sound(row)) return false;
     observer_.on_sample(row);
+    return true;
+  }
+
+  // A blown-up state never reaches the outputs: a non-finite position or velocity, or more
+  // kinetic energy than the bodies can have been given, stops the run (RunStatus::Failed).
+  bool state_is_sound(const TimeseriesRow& row) {
+    const double budget_j = kEnergyMargin * energy_per_body_j_ * world_.body_count();
+    if (std::isfinite(row.kinetic_energy_j) && std::isfinite(row.eg) && std::isfinite(row.max_speed_m_per_s) &&
+        row.kinetic_energy_j <= budget_j) {
+      return true;
+    }
+    char where[160];
+    std::snprintf(where, sizeof where, "at step %lld (t = %.6g s): ", static_cast<long long>(s_.steps), s_.t_s);
+    failure_ = where;
+    for (BodyId id = 0; id < world_.body_count(); ++id) {
+      if (!world_.position_m(id).allFinite() || !std::isfinite(world_.speed2_m2_per_s2(id))) {
+        failure_ += "particle " + std::to_string(id + 1) + " has a non-finite position or velocity";
+        return false;
+      }
+    }
+    char energy[200];
+    std::snprintf(energy, sizeof energy,
+                  "the kinetic energy %.6g J is more than %g times what gravity, the feed's throws and the shaking "
+                  "can have given the %d particles (%.6g J)",
+                  row.kinetic_energy_j, kEnergyMargin, world_.body_count(), budget_j / kEnergyMargin);
+    failure_ += energy;
+    return false;
   }
 
   void report_progress(double t_end) {
@@ -432,6 +505,8 @@ class Loop {
   const WallMotion wall_motion_;
   const double dt_;
   const double size_m_;
+  const double energy_per_body_j_;  // energy_budget_per_body_j
+  std::string failure_;             // RunStatus::Failed: what broke
   LoopState s_;
 };
 

@@ -49,12 +49,17 @@ class RunObserver {
   // state of the run as text, from which run_simulation(..., resume_state) continues exactly;
   // it is made only when called (it is ~1 KB per body), so call it only to keep it.
   virtual void on_checkpoint(const std::function<std::string()>& state) {}
+  // Once, before a run that is not resumed feeds anything: the state it starts from, in the
+  // form of on_checkpoint's, for a run stopped before its first checkpoint pass.
+  virtual void on_start(const std::function<std::string()>& state) {}
   // A resumed run starts at simulated time `t_s`; `render_frames` on_render_frame calls were
   // made before the checkpoint.
   virtual void on_resume(int render_frames, double t_s) {}
 };
 
-enum class RunStatus { Settled, TimeReached, TimeLimit, Interrupted, ContainerFull };
+// Failed: the state broke (a non-finite position or velocity, or kinetic energy far beyond
+// what gravity, throws and shaking can have given); RunResult::failure says where.
+enum class RunStatus { Settled, TimeReached, TimeLimit, Interrupted, ContainerFull, Failed };
 const char* to_string(RunStatus s);
 
 struct RunResult {
@@ -71,6 +76,7 @@ struct RunResult {
   // solver.freeze_margin: freeze passes that kept a settled sphere dynamic (balanced)
   std::int64_t balanced_holds = 0;
   std::int64_t balance_kicks = 0;  // solver.balance_kick: kicks given to balanced spheres
+  std::string failure;  // RunStatus::Failed: what broke, at which step, in which body
 };
 
 // WorldSettings for a prepared scenario: the length unit is the particle size and the

@@ -30,6 +30,13 @@ std::ofstream reopen_at(const std::string& path, std::int64_t bytes) {
   return f;
 }
 
+// A write the disk refused (full, a file-size limit, the folder removed) ends the run with
+// a clear message (exit 1); what was written before stays: the time series up to its last
+// whole row, the last checkpoint (replaced atomically) and any earlier files.
+void check_written(const std::ofstream& f, const std::string& path) {
+  if (!f) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno) + " (the disk may be full)");
+}
+
 }  // namespace
 
 RunWriter::RunWriter(std::string dir, const ScenarioSpec& spec, const std::string& resolved_toml,
@@ -46,7 +53,8 @@ RunWriter::RunWriter(std::string dir, const ScenarioSpec& spec, const std::strin
   write_file_atomically(dir_ + "/scenario.resolved.toml", resolved_toml);
   timeseries_ = open_new(dir_ + "/timeseries.csv");
   const std::string header = "t_s,particles,kinetic_energy_j,max_speed_m_per_s,eg,awake,steps\n";
-  timeseries_ << header;
+  timeseries_ << header << std::flush;
+  check_written(timeseries_, dir_ + "/timeseries.csv");
   timeseries_bytes_ = std::int64_t(header.size());
   if (spec.output.trajectory_interval_s > 0) trajectory_ = open_new(dir_ + "/trajectory.dump");
 }
@@ -55,20 +63,37 @@ double RunWriter::wall_seconds() const {
   return prior_wall_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void RunWriter::on_checkpoint(const std::function<std::string()>& state) {
-  const double wall = wall_seconds();
-  if (wall - last_checkpoint_wall_s_ < spec_.output.checkpoint_interval_s) return;
-  timeseries_.flush();
-  if (trajectory_.is_open()) trajectory_.flush();
+CheckpointFile RunWriter::checkpoint_of(std::string state, double wall_s) const {
   CheckpointFile c;
   c.program_version = PACKSIM_VERSION;
   c.bullet_precision = spec_.solver.precision == Precision::Double ? "double" : "float";
   c.timeseries_bytes = timeseries_bytes_;
   c.trajectory_bytes = trajectory_bytes_;
-  c.wall_seconds = wall;
-  c.state = state();
-  write_checkpoint(dir_, c);
+  c.wall_seconds = wall_s;
+  c.state = std::move(state);
+  return c;
+}
+
+void RunWriter::on_checkpoint(const std::function<std::string()>& state) {
+  const double wall = wall_seconds();
+  if (wall - last_checkpoint_wall_s_ < spec_.output.checkpoint_interval_s) {
+    // Kept in memory (about 1 KB a body) rather than written: the file is written on a stop.
+    unwritten_ = checkpoint_of(state(), wall);
+    return;
+  }
+  timeseries_.flush();
+  if (trajectory_.is_open()) trajectory_.flush();
+  write_checkpoint(dir_, checkpoint_of(state(), wall));
+  unwritten_.reset();
   last_checkpoint_wall_s_ = wall;
+}
+
+void RunWriter::on_start(const std::function<std::string()>& state) { unwritten_ = checkpoint_of(state(), 0.0); }
+
+void RunWriter::write_unwritten_checkpoint() {
+  if (!unwritten_) return;
+  write_checkpoint(dir_, *unwritten_);
+  unwritten_.reset();
 }
 
 void RunWriter::on_sample(const TimeseriesRow& r) {
@@ -76,6 +101,7 @@ void RunWriter::on_sample(const TimeseriesRow& r) {
   std::snprintf(line, sizeof line, "%.9g,%d,%.9g,%.9g,%.9g,%d,%lld\n", r.t_s, r.particles,
                 r.kinetic_energy_j, r.max_speed_m_per_s, r.eg, r.awake, static_cast<long long>(r.steps));
   timeseries_ << line << std::flush;
+  check_written(timeseries_, dir_ + "/timeseries.csv");
   timeseries_bytes_ += std::int64_t(std::strlen(line));
 }
 
@@ -85,12 +111,14 @@ void RunWriter::on_frame(const Snapshot& snapshot) {
   write_lammps_frame(frame, snapshot);
   const std::string text = frame.str();
   trajectory_ << text << std::flush;
+  check_written(trajectory_, dir_ + "/trajectory.dump");
   trajectory_bytes_ += std::int64_t(text.size());
 }
 
 void RunWriter::finish(const RunResult& result, const RunInfo& info, const PackingAnalysis& analysis) {
   timeseries_.close();
   if (trajectory_.is_open()) trajectory_.close();
+  if (result.status == RunStatus::Interrupted) write_unwritten_checkpoint();
   std::ostringstream dump;
   write_lammps_frame(dump, result.final_snapshot, analysis_columns(analysis));
   write_file_atomically(dir_ + "/packing.dump", dump.str());
@@ -100,6 +128,16 @@ void RunWriter::finish(const RunResult& result, const RunInfo& info, const Packi
   nlohmann::json summary = make_summary(spec_, result, info);
   summary["analysis"] = analysis_json(analysis);
   for (const auto& [name, section] : info.extra_sections.items()) summary[name] = section;
+  write_file_atomically(dir_ + "/summary.json", summary.dump(2) + "\n");
+}
+
+void RunWriter::finish_failed(const RunResult& result, const RunInfo& info) {
+  timeseries_.close();
+  if (trajectory_.is_open()) trajectory_.close();
+  write_unwritten_checkpoint();
+  nlohmann::json summary = make_summary(spec_, result, info);
+  summary["failure"] = result.failure;
+  summary["analysis"] = nullptr;
   write_file_atomically(dir_ + "/summary.json", summary.dump(2) + "\n");
 }
 

@@ -52,8 +52,14 @@ class SpatialHash {
   static constexpr std::int64_t kAxisCells = 1 << 20;
 
   Eigen::Array3i cell_of(const Eigen::Vector3d& p) const {
-    return Eigen::Array3i(int(std::floor(p.x() / cell_m_)), int(std::floor(p.y() / cell_m_)),
-                          int(std::floor(p.z() / cell_m_)));
+    return Eigen::Array3i(axis_cell(p.x()), axis_cell(p.y()), axis_cell(p.z()));
+  }
+  // The cell index along one axis, held to the grid: a body that has blown up (a huge or
+  // non-finite coordinate, which the run loop then reports) must not overflow the index.
+  int axis_cell(double x_m) const {
+    const double c = std::floor(x_m / cell_m_);
+    constexpr double lo = -double(kAxisCells / 2), hi = double(kAxisCells / 2 - 1);
+    return c >= lo ? (c <= hi ? int(c) : int(hi)) : int(lo);  // NaN goes to lo
   }
   static std::int64_t key(const Eigen::Array3i& c) {
     return ((c.x() + kAxisCells / 2) * kAxisCells + (c.y() + kAxisCells / 2)) * kAxisCells + (c.z() + kAxisCells / 2);

@@ -1,10 +1,12 @@
 #include "run/sweep_command.h"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +20,7 @@
 
 #include "io/atomic_file.h"
 #include "run/run_command.h"
+#include "run/run_lock.h"
 #include "scenario/diagnostics.h"
 
 namespace packsim {
@@ -74,9 +77,14 @@ std::vector<std::string> run_arguments(const Campaign& c, const CampaignPoint& p
 }
 
 pid_t launch(const std::vector<std::string>& args, const std::string& log_path) {
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("cannot start a run: ") + std::strerror(errno));
   if (pid == 0) {
+    // A run dies with its sweep, however the sweep ends (SIGKILL too): SIGTERM stops it as
+    // Ctrl-C does, resumable, instead of leaving an orphan writing the point's folder.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(kExitInterrupted);  // the sweep ended before prctl
     const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int null = ::open("/dev/null", O_RDONLY);
     if (log >= 0) {
@@ -92,6 +100,24 @@ pid_t launch(const std::vector<std::string>& args, const std::string& log_path) 
     _exit(127);
   }
   return pid;
+}
+
+// A point folder still being written (by a run of an earlier sweep that is stopping) is
+// waited for, so that its state is known and no two runs ever write one folder.
+void wait_for_earlier_writers(const Campaign& c, const std::optional<int>& only, const std::atomic<bool>& interrupt) {
+  for (const CampaignPoint& p : c.points) {
+    if (only && p.index != *only) continue;
+    bool said = false;
+    while (const long pid = run_directory_writer(p.dir)) {
+      if (interrupt.load()) return;
+      if (!said) {
+        std::printf("point %04d is still being written by process %ld; waiting for it to end\n", p.index, pid);
+        std::fflush(stdout);
+        said = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
 }
 
 std::string describe(const CampaignPoint& p) {
@@ -184,20 +210,21 @@ std::string slurm_script(const SweepOptions& o, const Campaign& c) {
 
 Campaign campaign_of(const SweepOptions& o) {
   if (o.campaign_path && o.scenario_path) bad("sweep", "", "give a campaign file or a scenario with --vary, not both");
+  std::vector<Override> sets;
+  for (const std::string& s : o.sets) sets.push_back(parse_override(s));
   Campaign c;
   if (o.campaign_path) {
     if (!o.vary.empty() || o.seeds > 0) bad(*o.campaign_path, "--vary", "--vary and --seeds belong in the campaign file");
-    c = read_campaign(*o.campaign_path);
+    c = read_campaign(*o.campaign_path, sets);
     if (o.out) {
       for (CampaignPoint& p : c.points) p.dir = (fs::path(*o.out) / fs::relative(p.dir, c.out_dir)).string();
       c.out_dir = *o.out;
     }
   } else if (o.scenario_path) {
-    c = campaign_from_arguments(*o.scenario_path, o.vary, o.seeds, o.out.value_or(""));
+    c = campaign_from_arguments(*o.scenario_path, o.vary, o.seeds, o.out.value_or(""), sets);
   } else {
     bad("sweep", "", "expected a campaign file, or a scenario with --vary KEY=v1,v2 and --seeds K");
   }
-  for (const std::string& s : o.sets) c.fixed.push_back(parse_override(s));
   return c;
 }
 
@@ -256,6 +283,7 @@ int sweep_command(const SweepOptions& o, const std::atomic<bool>& interrupt) {
     bad(c.out_dir, "--collect", "'" + c.out_dir + "' holds no packsim campaign to collect");
   }
 
+  if (!o.collect) wait_for_earlier_writers(c, o.point, interrupt);
   std::vector<const CampaignPoint*> todo;
   for (const CampaignPoint& p : c.points) {
     if (o.point && p.index != *o.point) continue;

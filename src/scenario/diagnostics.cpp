@@ -4,6 +4,8 @@
 #include <tuple>
 #include <utility>
 
+#include "io/printable_text.h"
+
 namespace packsim {
 
 std::string Diagnostic::text() const {
@@ -36,6 +38,9 @@ void Diagnostics::sort_by_location() {
 }
 
 namespace {
+
+constexpr std::size_t kMaxMessageChars = 400;     // a message quoting a long value is cut
+constexpr std::size_t kMaxSourceLineChars = 200;  // a longer source line is not shown
 
 // "file:line:col: ", "file: ", "--set KEY=VALUE: " or "" for an error with no place.
 std::string location_prefix(const SourceLoc& w) {
@@ -83,9 +88,12 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 std::string Diagnostics::render() const {
   std::string out;
   for (const Diagnostic& d : errors_) {
-    out += location_prefix(d.where) + "error: " + d.text() + "\n";
+    // What came from the user's file is quoted printably: a NUL or a terminal escape in a
+    // scenario must not reach the terminal, and a line of a megabyte is not shown whole.
+    out += printable(location_prefix(d.where) + "error: " + d.text(), kMaxMessageChars) + "\n";
     const bool in_file = d.where.file != "--set" && d.where.line > 0 && !d.where.text.empty();
-    if (in_file && d.where.column > 0) out += caret_block(d.where);
+    const bool caret_fits = d.where.column > 0 && d.where.text.size() <= kMaxSourceLineChars;
+    if (in_file && caret_fits && printable(d.where.text, kMaxSourceLineChars) == d.where.text) out += caret_block(d.where);
   }
   return out;
 }

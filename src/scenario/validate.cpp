@@ -6,6 +6,7 @@
 #include "scenario/validate.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 
@@ -36,6 +37,11 @@ class Checker {
     if (!(x >= lo && x <= hi)) {
       fail(key, "must be in [" + shortest_number(lo) + ", " + shortest_number(hi) + "]" + unit_suffix(key),
            x);
+    }
+  }
+  void within_count(const std::string& key, long long x, long long lo, long long hi) {
+    if (!(x >= lo && x <= hi)) {
+      fail_at(key, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + std::to_string(x) + ")");
     }
   }
   void optional_greater(const std::string& key, const std::optional<double>& x, double bound) {
@@ -214,6 +220,110 @@ void check_vibration(Checker& c, const VibrationSpec& v) {
   }
 }
 
+// Settings that are well formed but describe no physics the solver can follow, each with
+// its reason (scenarios/README.md, "Settings that mean nothing"). Each rule skips values the
+// range checks above already refuse, so a problem is reported once.
+namespace sense {
+
+// A time step must resolve a particle's fall through its own size, the quickest motion every
+// scene with gravity has: at most a quarter of that time (the default 1 ms is 1/32 of it for
+// 5 mm spheres). Step by step a body then moves at most a small fraction of its size.
+constexpr double kStepsPerOwnFall = 4;
+// A shaken wall follows A sin(2 pi f t) in steps: 10 per period keep the velocity the contacts
+// see within 2 % of the true one (central difference, (2 pi / n)^2 / 24).
+constexpr double kStepsPerShakingPeriod = 10;
+// Magnitudes beyond which a value is a typo rather than an experiment.
+constexpr double kMaxGravityMPerS2 = 1e4;         // 1000 g, beyond any geotechnical centrifuge
+constexpr double kMinDensityKgPerM3 = 1;          // about air; expanded polystyrene is 15
+constexpr double kMaxDensityKgPerM3 = 1e5;        // osmium, the densest element, is 22 590
+constexpr double kMinParticleSizeM = 1e-6;        // 1 um: below it grains cohere (van der Waals)
+constexpr double kMaxParticleSizeM = 10;          // boulders
+constexpr double kMaxFeedSpeedMPerS = 100;
+constexpr double kMaxFeedSpinRadPerS = 1e4;
+constexpr int kMaxIterations = 10000;             // the accuracy study finds no gain past 50
+constexpr int kMaxSubsteps = 1000;
+// Counts are held in int: far below 2^31, so that batch arithmetic cannot overflow; 10^8
+// particles would also take some 100 GiB.
+constexpr int kMaxParticleCount = 100000000;
+
+// A derived bound, to three figures: the message says what to aim for, not a digit string.
+std::string approx(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+void check(Checker& c, const ScenarioSpec& s) {
+  const double dt = s.solver.timestep_s;
+  const bool dt_ok = std::isfinite(dt) && dt > 0;
+  const double size_m = particle_size_m(s.particles);
+  const bool size_ok = std::isfinite(size_m) && size_m > 0;
+  const double g = s.gravity_m_per_s2;
+
+  if (std::isfinite(g) && g > kMaxGravityMPerS2) c.fail("gravity", "must be <= " + shortest_number(kMaxGravityMPerS2) + " m/s^2 (1000 g)", g);
+  if (size_ok && !(size_m >= kMinParticleSizeM && size_m <= kMaxParticleSizeM)) {
+    const std::string key = s.particles.shape == ParticleShape::Sphere ? "particles.diameter" : "particles.edge";
+    c.within(key, size_m, kMinParticleSizeM, kMaxParticleSizeM);
+  }
+  for (const MaterialSpec& m : s.materials) {
+    const double rho = m.density_kg_per_m3;
+    if (std::isfinite(rho) && rho > 0 && !(rho >= kMinDensityKgPerM3 && rho <= kMaxDensityKgPerM3)) {
+      c.within("materials." + m.name + ".density", rho, kMinDensityKgPerM3, kMaxDensityKgPerM3);
+    }
+  }
+  if (s.particles.count > kMaxParticleCount) c.within_count("particles.count", s.particles.count, 1, kMaxParticleCount);
+  if (s.feed.batch > kMaxParticleCount) c.within_count("feed.batch", s.feed.batch, 1, kMaxParticleCount);
+  if (s.feed.speed_m_per_s > kMaxFeedSpeedMPerS) c.within("feed.speed", s.feed.speed_m_per_s, 0, kMaxFeedSpeedMPerS);
+  if (s.feed.spin_rad_per_s > kMaxFeedSpinRadPerS) c.within("feed.spin", s.feed.spin_rad_per_s, 0, kMaxFeedSpinRadPerS);
+  if (s.solver.iterations > kMaxIterations) c.within_count("solver.iterations", s.solver.iterations, 1, kMaxIterations);
+  if (s.solver.substeps > kMaxSubsteps) c.within_count("solver.substeps", s.solver.substeps, 1, kMaxSubsteps);
+  // The renderer draws width x supersample pixels a side, up to OpenGL's texture limit.
+  const int render_limit_px = 16384;
+  for (const auto& [key, px] : {std::pair<const char*, int>{"render.width", s.render.width_px}, {"render.height", s.render.height_px}}) {
+    if (s.render.supersample >= 1 && s.render.supersample <= 4 && px * s.render.supersample > render_limit_px) {
+      c.fail(key, "times render.supersample (" + std::to_string(s.render.supersample) + ") must be <= " +
+                      std::to_string(render_limit_px) + " px, the largest image the renderer can draw", px);
+    }
+  }
+  if (!dt_ok) return;
+
+  // The time step against the motion it must resolve.
+  if (size_ok && std::isfinite(g) && g > 0 && g <= kMaxGravityMPerS2) {
+    const double own_fall_s = std::sqrt(2 * size_m / g);
+    if (dt > own_fall_s / kStepsPerOwnFall) {
+      c.fail("solver.timestep",
+             "must be <= " + approx(own_fall_s / kStepsPerOwnFall) + " s, a quarter of the " +
+                 approx(own_fall_s) + " s a particle takes to fall its own size (" + shortest_number(size_m) +
+                 " m at " + shortest_number(g) + " m/s^2), or the steps do not resolve the motion",
+             dt);
+    }
+  }
+  if (std::isfinite(s.feed.interval_s) && s.feed.interval_s > 0 && dt > s.feed.interval_s) {
+    c.fail("solver.timestep", "must be <= feed.interval = " + shortest_number(s.feed.interval_s) + " s, or batches are fed between steps", dt);
+  }
+  if (s.vibration.amplitude_m && std::isfinite(s.vibration.frequency_hz) && s.vibration.frequency_hz > 0) {
+    const double steps = 1 / (s.vibration.frequency_hz * dt);
+    if (steps < kStepsPerShakingPeriod) {
+      c.fail("vibration.frequency",
+             "must be <= " + approx(1 / (kStepsPerShakingPeriod * dt)) + " Hz: one period must span at least " +
+                 shortest_number(kStepsPerShakingPeriod) + " steps of solver.timestep = " + shortest_number(dt) +
+                 " s (it spans " + approx(steps) + ")",
+             s.vibration.frequency_hz);
+    }
+  }
+  // Outputs sampled faster than the state changes: one row or frame per step at most.
+  const std::pair<const char*, double> intervals[] = {{"output.timeseries_interval", s.output.timeseries_interval_s},
+                                                      {"output.trajectory_interval", s.output.trajectory_interval_s},
+                                                      {"render.interval", s.render.interval_s.value_or(0)}};
+  for (const auto& [key, interval_s] : intervals) {
+    if (std::isfinite(interval_s) && interval_s > 0 && interval_s < dt) {
+      c.fail(key, "must be >= solver.timestep = " + shortest_number(dt) + " s: the state changes once a step", interval_s);
+    }
+  }
+}
+
+}  // namespace sense
+
 }  // namespace
 
 void validate(const ScenarioSpec& spec, Diagnostics& diag) {
@@ -245,6 +355,7 @@ void validate(const ScenarioSpec& spec, Diagnostics& diag) {
   c.at_least("output.checkpoint_interval", spec.output.checkpoint_interval_s, 0);
   check_render(c, spec.render);
   check_vibration(c, spec.vibration);
+  sense::check(c, spec);
 }
 
 }  // namespace packsim

@@ -222,7 +222,14 @@ INSTANTIATE_TEST_SUITE_P(
                  "not closed"},
         BadInput{"flat_hull", "[container]\nkind = \"hull\"\nvertices = [[0,0,0],[1,0,0],[0,1,0],[1,1,0]]\n", "3:12",
                  "container.vertices", "volume"},
-        BadInput{"nan", kBase + "[feed]\ninterval = nan\n", "5:12", "feed.interval", "finite"}),
+        BadInput{"nan", kBase + "[feed]\ninterval = nan\n", "5:12", "feed.interval", "finite"},
+        // Well formed but meaningless (scenarios/README.md, "Settings that mean nothing").
+        BadInput{"more_than_fit", kBase + "[particles]\ncount = 1000\n", "5:9", "particles.count",
+                 "the particles that fit below the rim at the densest packing"},
+        BadInput{"step_longer_than_the_feed", kBase + "[solver]\ntimestep = 0.004\n[feed]\ninterval = 0.003\n", "5:12",
+                 "solver.timestep", "must be <= feed.interval = 0.003 s"},
+        BadInput{"count_near_int_max", kBase + "[particles]\ncount = 2147483000\n[feed]\nbatch = 2\n", "5:9",
+                 "particles.count", "must be in [1, 100000000]"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
 TEST(Cli, BadOverrideIsBadInput) {

@@ -10,8 +10,9 @@ import pytest
 @pytest.mark.skipif(not os.environ.get("PACKSIM_BUILD_DIR"), reason="needs the build folder (run through ctest)")
 def test_an_installed_module_imports_and_finds_its_program(tmp_path):
     prefix = tmp_path / "prefix"
-    subprocess.run(["cmake", "--install", os.environ["PACKSIM_BUILD_DIR"], "--prefix", str(prefix)], check=True,
-                   capture_output=True)
+    # One component, so that the build's own install_manifest.txt (for an uninstall) is kept.
+    subprocess.run(["cmake", "--install", os.environ["PACKSIM_BUILD_DIR"], "--prefix", str(prefix), "--component",
+                    "Unspecified"], check=True, capture_output=True)
     site = prefix / "lib" / f"python{sys.version_info.major}.{sys.version_info.minor}" / "dist-packages"
     assert (site / "packsim" / "__init__.py").exists()
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PACKSIM_PROGRAM")}

@@ -84,7 +84,7 @@ def test_write_dump_round_trips_exactly_with_quaternions_and_shapes(tmp_path):
 def test_write_dump_keeps_an_existing_file_unless_force(tmp_path):
     p = tmp_path / "x.dump"
     p.write_text("mine")
-    with pytest.raises(FileExistsError):
+    with pytest.raises(packsim.InputError, match="exists; use --force"):
         packsim.write_dump(p, positions=np.zeros((1, 3)), radii=0.001)
     assert p.read_text() == "mine"
     packsim.write_dump(p, positions=np.zeros((1, 3)), radii=0.001, force=True)
@@ -130,3 +130,73 @@ def test_a_malformed_dump_raises_input_error_with_its_line(tmp_path):
 def test_a_missing_dump_raises_input_error(tmp_path):
     with pytest.raises(packsim.InputError, match="no such file"):
         packsim.read_dump(tmp_path / "none.dump")
+
+
+def test_dice_take_their_sizes_from_the_scenario(tmp_path):
+    out = tmp_path / "dice"
+    cli("run", DICE, "--set", "particles.count=5", "--out", out)
+    cli("analyze", out / "packing.dump", "--scenario", out / "scenario.resolved.toml", "--json", tmp_path / "a.json")
+    frame = packsim.read_dump(out / "packing.dump")
+    scenario = out / "scenario.resolved.toml"
+    a = packsim.analyze(frame.positions, quaternions=frame.quaternions, ids=frame.ids, scenario=scenario)
+    assert a.measures == json.loads((tmp_path / "a.json").read_text())
+    with pytest.raises(ValueError, match="dice need their orientations"):
+        packsim.analyze(frame.positions, scenario=scenario)
+
+
+def test_a_run_written_again_is_its_packing_dump(small_run_dir, tmp_path):
+    packsim.write_dump(tmp_path / "again.dump", packsim.load_run(small_run_dir))
+    assert (tmp_path / "again.dump").read_bytes() == (small_run_dir / "packing.dump").read_bytes()
+
+
+def test_the_vacancy_list_names_the_hole_and_its_cover(small_run_dir):
+    frame = packsim.read_dump(small_run_dir / "packing.dump")
+    lowest = int(np.argmin(frame.positions[:, 2]))
+    keep = np.arange(len(frame)) != lowest
+    a = packsim.analyze(frame.positions[keep], ids=frame.ids[keep], scenario=small_run_dir / "scenario.resolved.toml")
+    assert len(a.vacancies) == 1
+    v = a.vacancies[0]
+    assert v["layer"] == 1
+    np.testing.assert_allclose(v["position"], frame.positions[lowest], atol=0.05 * 0.005)
+    assert frame.ids[lowest] not in v["covering_ids"] and len(v["covering_ids"]) > 0
+
+
+def test_quaternions_of_six_digits_read_and_analyse_as_the_cli_does(tmp_path):
+    out = tmp_path / "dice"
+    cli("run", DICE, "--set", "particles.count=4", "--out", out)
+    lines = (out / "packing.dump").read_text().splitlines()
+    rounded = lines[:9] + [" ".join(w if not 5 <= i <= 8 else f"{float(w):.6f}" for i, w in enumerate(l.split()))
+                           for l in lines[9:]]
+    (tmp_path / "six.dump").write_text("\n".join(rounded) + "\n")
+    cli("analyze", tmp_path / "six.dump", "--scenario", out / "scenario.resolved.toml", "--json", tmp_path / "a.json")
+    a = packsim.analyze(packsim.read_dump(tmp_path / "six.dump"), scenario=out / "scenario.resolved.toml")
+    assert a.measures == json.loads((tmp_path / "a.json").read_text())
+
+
+@pytest.mark.parametrize("columns, message", [
+    ({"x y": [1.0]}, "one word"),
+    ({"": [1.0]}, "one word"),
+    ({"radius": [1.0]}, "standard column"),
+])
+def test_column_names_must_make_a_readable_header(tmp_path, columns, message):
+    with pytest.raises(ValueError, match=message):
+        packsim.write_dump(tmp_path / "c.dump", positions=np.zeros((1, 3)), radii=0.001, columns=columns)
+    assert not (tmp_path / "c.dump").exists()
+
+
+def test_a_scalar_radius_must_be_finite(tmp_path):
+    with pytest.raises(ValueError, match="radii must be finite"):
+        packsim.write_dump(tmp_path / "n.dump", positions=np.zeros((2, 3)), radii=np.nan)
+
+
+def test_frames_are_indexed_as_python_sequences(small_run_dir):
+    with pytest.raises(IndexError, match="out of range"):
+        packsim.read_dump(small_run_dir / "packing.dump", frame=1)
+    with pytest.raises(TypeError):
+        packsim.read_dump(small_run_dir / "packing.dump", frame=0.5)
+
+
+def test_arrays_beside_a_frame_are_refused(small_run_dir):
+    f = packsim.read_dump(small_run_dir / "packing.dump")
+    with pytest.raises(ValueError, match="not both"):
+        packsim.analyze(f, radii=0.001, scenario=small_run_dir / "scenario.resolved.toml")

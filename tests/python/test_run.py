@@ -2,6 +2,7 @@
 
 import json
 import os
+import signal
 import subprocess
 import sys
 import textwrap
@@ -160,3 +161,94 @@ def test_a_double_precision_scenario_is_handed_to_packsim_double(tmp_path):
     assert run.summary["bullet_precision"] == "double"
     cli("run", HSP, "--set", "particles.count=5", "--set", "solver.precision=\"double\"", "--out", tmp_path / "c")
     assert (tmp_path / "d" / "packing.dump").read_bytes() == (tmp_path / "c" / "packing.dump").read_bytes()
+
+
+def test_other_python_threads_run_while_a_run_works(tmp_path):
+    import threading
+    ticks, stop = [0], threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks[0] += 1
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    try:
+        run = packsim.run(packsim.Scenario.load(HSP, overrides={"particles.count": 60}), out=tmp_path / "r")
+    finally:
+        stop.set()
+        thread.join()
+    assert run.summary["wall_seconds"] > 0.2
+    # A thread holding no GIL counts millions of times a second; with the GIL held by the run it
+    # would get only the 5 ms switch slices of the 50 ms polls.
+    assert ticks[0] > 100000, ticks[0]
+
+
+def test_sigint_from_outside_while_cpp_works_stops_the_run(tmp_path):
+    script = textwrap.dedent(f"""
+        import sys, packsim
+        s = packsim.Scenario.load({str(HSP)!r}, overrides={{"particles.count": 400}})
+        def progress(placed, t_s):
+            if placed >= 3:
+                print("running", flush=True)
+        try:
+            packsim.run(s, out={str(tmp_path / "r")!r}, progress=progress)
+            print("finished")
+        except KeyboardInterrupt:
+            print("KeyboardInterrupt")
+    """)
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    assert child.stdout.readline().strip() == "running"
+    child.send_signal(signal.SIGINT)
+    out, _ = child.communicate(timeout=120)
+    assert out.strip().splitlines()[-1] == "KeyboardInterrupt"
+    summary = json.loads((tmp_path / "r" / "summary.json").read_text())
+    assert summary["status"] == "interrupted"
+    assert (tmp_path / "r" / "checkpoint.txt").exists()  # resumable
+
+
+@pytest.mark.parametrize("scenario, overrides", [
+    ("corner-dice.toml", ["particles.count=4"]),
+    ("hsp-spheres.toml", ["particles.count=12", "vibration.amplitude=0.001", "vibration.frequency=30"]),
+])
+def test_dice_and_shaken_runs_from_python_are_the_cli_runs(tmp_path, scenario, overrides):
+    path = HSP.parent / scenario
+    args = []
+    for o in overrides:
+        args += ["--set", o]
+    cli("run", path, *args, "--out", tmp_path / "cli")
+    pairs = dict(o.split("=") for o in overrides)
+    run = packsim.run(packsim.Scenario.load(path, overrides={k: float(v) if "." in v else int(v) for k, v in pairs.items()}),
+                      out=tmp_path / "py")
+    for name in ["packing.dump", "timeseries.csv"]:
+        assert (tmp_path / "cli" / name).read_bytes() == (tmp_path / "py" / name).read_bytes(), name
+
+
+def test_a_refused_run_leaves_the_folder_as_it_was(py_run):
+    run, _ = py_run
+    before = {p: os.stat(os.path.join(run.dir, p)).st_mtime_ns for p in os.listdir(run.dir)}
+    with pytest.raises(packsim.InputError):
+        packsim.run(packsim.Scenario.load(HSP, overrides={"particles.count": 30}), out=run.dir)
+    assert {p: os.stat(os.path.join(run.dir, p)).st_mtime_ns for p in os.listdir(run.dir)} == before
+
+
+def test_a_run_keeps_its_scenario_even_without_its_folder(tmp_path):
+    s = packsim.Scenario.load(HSP, overrides={"particles.count": 15})
+    kept = packsim.run(s, out=tmp_path / "kept")
+    gone = packsim.run(s)
+    assert gone.dir is None
+    assert gone.scenario.to_toml() == (tmp_path / "kept" / "scenario.resolved.toml").read_text()
+    # Drawn in its container, as the run whose folder stayed; without it the picture differs.
+    with_walls = packsim.render(gone, size=(80, 60), supersample=1)
+    np.testing.assert_array_equal(with_walls, packsim.render(kept, size=(80, 60), supersample=1))
+    bare = packsim.render(gone.frame, size=(80, 60), supersample=1)
+    assert not np.array_equal(with_walls, bare)
+    # And analysed in it: the run's own analysis.
+    assert packsim.analyze(gone).measures == gone.analysis
+
+
+def test_a_scenario_pickles_for_other_processes():
+    import pickle
+    s = packsim.Scenario.load(HSP, overrides={"feed.batch": 3})
+    t = pickle.loads(pickle.dumps(s))
+    assert t.to_toml() == s.to_toml() and t.overrides == {"feed.batch": 3}

@@ -168,3 +168,25 @@ TEST(Cubes, DropIntoTheCornerAndComeToRestInside) {
 
 }  // namespace
 }  // namespace packsim
+
+namespace packsim {
+namespace {
+
+// A state that breaks stops the run (RunStatus::Failed) with the step and the particle, and
+// no sample of it reaches the outputs. Validation refuses the settings that make one (an
+// absurd gravity), so the spec is prepared sound and then broken, as a solver bug would.
+TEST(BrokenState, ANonFiniteStateStopsTheRunNamingTheStepAndParticle) {
+  PreparedRun run = prepared(hsp_scenario(3));
+  run.spec.gravity_m_per_s2 = 1e308;
+  Collected seen;
+  const RunResult r = run_simulation(run, seen);
+  EXPECT_EQ(r.status, RunStatus::Failed);
+  EXPECT_NE(r.failure.find("at step "), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("particle 1"), std::string::npos) << r.failure;
+  for (const TimeseriesRow& row : seen.rows) {
+    EXPECT_TRUE(std::isfinite(row.kinetic_energy_j) && std::isfinite(row.eg)) << "a broken row was written";
+  }
+}
+
+}  // namespace
+}  // namespace packsim

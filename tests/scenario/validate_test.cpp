@@ -202,6 +202,35 @@ const test::BadInput kValidateBadInputs[] = {
      "output.timeseries_interval must be > 0 s (got 0)"},
     {"CheckpointEvery", "[output]\ncheckpoint_every = -1\n", 2, 20, "output.checkpoint_every",
      "output.checkpoint_every must be >= 0 (got -1)"},
+    // Well formed but meaningless (scenarios/README.md, "Settings that mean nothing").
+    {"TimestepDoesNotResolveTheFall", "[solver]\ntimestep = 0.01\n", 2, 12, "solver.timestep",
+     "solver.timestep must be <= 0.00798 s, a quarter of the 0.0319 s a particle takes to fall its own size "
+     "(0.005 m at 9.81 m/s^2), or the steps do not resolve the motion (got 0.01)"},
+    {"TimestepLongerThanTheFeedInterval", "[solver]\ntimestep = 0.004\n[feed]\ninterval = 0.003\n", 2, 12,
+     "solver.timestep", "solver.timestep must be <= feed.interval = 0.003 s, or batches are fed between steps (got 0.004)"},
+    {"ShakingPeriodOfTooFewSteps", "[vibration]\namplitude = 0.001\nfrequency = 200\n", 3, 13, "vibration.frequency",
+     "vibration.frequency must be <= 100 Hz: one period must span at least 10 steps of solver.timestep = 0.001 s "
+     "(it spans 5) (got 200)"},
+    {"TrajectoryBelowTheStep", "[output]\ntrajectory_interval = 1e-300\n", 2, 23, "output.trajectory_interval",
+     "output.trajectory_interval must be >= solver.timestep = 0.001 s: the state changes once a step (got 1e-300)"},
+    {"TimeseriesBelowTheStep", "[output]\ntimeseries_interval = 0.0001\n", 2, 23, "output.timeseries_interval",
+     "output.timeseries_interval must be >= solver.timestep = 0.001 s: the state changes once a step (got 0.0001)"},
+    {"RenderIntervalBelowTheStep", "[render]\ninterval = 0.0001\n", 2, 12, "render.interval",
+     "render.interval must be >= solver.timestep = 0.001 s: the state changes once a step (got 0.0001)"},
+    {"AbsurdGravity", "gravity = 1e308\n", 1, 11, "gravity", "gravity must be <= 10000 m/s^2 (1000 g) (got 1e308)"},
+    {"AbsurdDensity", "[materials.glass]\ndensity = 1e308\n", 2, 11, "materials.glass.density",
+     "materials.glass.density must be in [1, 1e5] kg/m^3 (got 1e308)"},
+    {"AbsurdDiameter", "[particles]\ndiameter = 100\n", 2, 12, "particles.diameter",
+     "particles.diameter must be in [1e-6, 10] m (got 100)"},
+    {"CountThatCouldOverflow", "[particles]\ncount = 2147483000\n", 2, 9, "particles.count",
+     "particles.count must be in [1, 100000000] (got 2147483000)"},
+    {"AbsurdIterations", "[solver]\niterations = 100000\n", 2, 14, "solver.iterations",
+     "solver.iterations must be in [1, 10000] (got 100000)"},
+    {"AbsurdSubsteps", "[solver]\nsubsteps = 5000\n", 2, 12, "solver.substeps", "solver.substeps must be in [1, 1000] (got 5000)"},
+    {"AbsurdFeedSpeed", "[feed]\nspeed = 1000\n", 2, 9, "feed.speed", "feed.speed must be in [0, 100] m/s (got 1000)"},
+    {"AbsurdFeedSpin", "[feed]\nspin = 1e6\n", 2, 8, "feed.spin", "feed.spin must be in [0, 10000] rad/s (got 1e6)"},
+    {"RenderLargerThanTheRendererDraws", "[render]\nwidth = 8192\nsupersample = 3\n", 2, 9, "render.width",
+     "render.width times render.supersample (3) must be <= 16384 px, the largest image the renderer can draw (got 8192)"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, ValidateBadInput, testing::ValuesIn(kValidateBadInputs), test::bad_input_name);
