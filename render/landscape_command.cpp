@@ -40,8 +40,10 @@ std::vector<Eigen::Vector3d> next_layer_nodes(const Snapshot& bed, const Prepare
     positions.push_back(p.position_m);
     z_top = std::max(z_top, p.position_m.z());
   }
-  const std::optional<IdealLattice> lattice =
-      ideal_lattice(run.spec.container, ParticleShape::Sphere, d_m, z_top + 2 * d_m);
+  // Nodes up to two sizes above the bed, but not past the rim: a particle far above (one that
+  // escaped, or a malformed dump) must not grow the node set, which grows as height cubed.
+  const double z_nodes = std::min(z_top + 2 * d_m, run.container.rim_height_m());
+  const std::optional<IdealLattice> lattice = ideal_lattice(run.spec.container, ParticleShape::Sphere, d_m, z_nodes);
   if (!lattice || lattice->nodes_m.empty()) return {};
   const LatticeFit fit = fit_lattice(positions, *lattice);
   std::vector<char> occupied(lattice->nodes_m.size(), 0);
@@ -156,6 +158,25 @@ std::string write_landscape_files(const Snapshot& bed, const PreparedRun& run, d
 
 }
 
+namespace {
+
+// The bed a sphere can land on: the particles whose centres lie within the container's
+// bounds (an escaped particle far away would stretch every grid over empty space).
+Snapshot inside_container(const Snapshot& packing, const PreparedRun& run) {
+  const Aabb& box = run.container.bounds_m();
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(run.spec.particles.diameter_m);
+  Snapshot bed = packing;
+  bed.particles.clear();
+  for (const ParticleRecord& p : packing.particles) {
+    const bool inside = (p.position_m.array() >= (box.lo - margin).array()).all() &&
+                        (p.position_m.array() <= (box.hi + margin).array()).all();
+    if (inside) bed.particles.push_back(p);
+  }
+  return bed;
+}
+
+}  // namespace
+
 int landscape_command(const LandscapeOptions& options) {
   // Inputs first; nothing is written before they are all good.
   int width = 0, height = 0;
@@ -185,7 +206,12 @@ int landscape_command(const LandscapeOptions& options) {
   if (!run->container.is_convex()) {
     bad_input(kWhere, "the landscape needs a convex container, whose walls are planes (got container.kind = \"mesh\")");
   }
-  const std::string summary = write_landscape_files(frame.snapshot, *run, options.step_d, options.fit, stem, width, height);
+  const Snapshot bed = inside_container(frame.snapshot, *run);
+  if (bed.particles.size() < frame.snapshot.particles.size()) {
+    std::printf("left out %zu particle(s) whose centre lies outside the container's bounds\n",
+                frame.snapshot.particles.size() - bed.particles.size());
+  }
+  const std::string summary = write_landscape_files(bed, *run, options.step_d, options.fit, stem, width, height);
   std::printf("%s\nwrote %s.csv %s_minima.csv %s_nodes.csv %s.gp\n", summary.c_str(), stem.c_str(), stem.c_str(),
               stem.c_str(), stem.c_str());
   const std::string gnuplot = find_program("gnuplot");

@@ -139,6 +139,28 @@ TEST(LandscapeCommand, IdealCrystalMinimaSitOnTheNextLayerInTheCsv) {
   }
 }
 
+// A particle far outside the container (escaped, or a malformed dump) is left out of the
+// bed: it once stretched the node set to 5 m of height, cubed, and the command ran out of memory.
+TEST(LandscapeCommand, AParticleFarOutsideIsLeftOutAndTheSameMinimaFound) {
+  TempDir dir;
+  const int n = 4;
+  DumpFrame bed = test::hsp_crystal(kD, n);
+  ParticleRecord far = bed.snapshot.particles.back();
+  far.id = 1000;
+  far.position_m = {5, 5, 5};
+  bed.snapshot.particles.push_back(far);
+  for (auto& [name, values] : bed.extra) values.push_back(values.back());
+  test::write_dump(dir.file("bed.dump"), bed);
+  packsim::test::write_text(dir.file("s.toml"), "[container]\nkind = \"tetra1\"\nedge = 0.1\n[particles]\ndiameter = 0.005\n");
+  const CommandResult r = run_packsim("landscape " + dir.file("bed.dump") + " --scenario " + dir.file("s.toml") +
+                                      " --size 200x160 -o " + dir.file("l.png"));
+  ASSERT_EQ(r.exit_status, find_program("gnuplot").empty() ? 1 : 0) << r.output;
+  EXPECT_NE(r.output.find("left out 1 particle(s) whose centre lies outside the container's bounds"), std::string::npos)
+      << r.output;
+  const int next = (n + 1) * (n + 2) / 2;  // Eq. 1
+  EXPECT_EQ(static_cast<int>(csv_rows(dir.file("l_minima.csv")).size()), next);
+}
+
 TEST(LandscapeCommand, BadInputSaysWhatIsWrong) {
   TempDir dir;
   test::write_dump(dir.file("bed.dump"), test::hsp_crystal(kD, 2));
