@@ -58,6 +58,16 @@ void check_capacity(const ScenarioSpec& s, const Container& c, Diagnostics& diag
   }
 }
 
+// Shaking wider than the container itself moves the walls through the bed: no experiment.
+void check_shaking_fits(const ScenarioSpec& s, const Container& c, Diagnostics& diag) {
+  if (!s.vibration.amplitude_m) return;
+  const double extent_m = (c.bounds_m().hi - c.bounds_m().lo).maxCoeff();
+  if (*s.vibration.amplitude_m > extent_m) {
+    diag.error(location_of(s, "vibration.amplitude"), "vibration.amplitude",
+               "must be <= " + fmt(extent_m) + " m, the container's largest extent (got " + fmt(*s.vibration.amplitude_m) + ")");
+  }
+}
+
 void check_feed_fits(const ScenarioSpec& s, const Container& c, Diagnostics& diag) {
   const double br = bounding_radius_m(s.particles);
   const double clearance = br + s.feed.clearance_m;
@@ -105,6 +115,7 @@ PreparedRun prepare_run(ScenarioSpec spec) {
   resolve_defaults(spec, *container);
   check_feed_fits(spec, *container, diag);
   if (diag.empty()) check_capacity(spec, *container, diag);  // a particle that does not fit says so first
+  check_shaking_fits(spec, *container, diag);
   if (!diag.empty()) throw InputError{diag};
   return PreparedRun{std::move(spec), std::move(*container)};
 }

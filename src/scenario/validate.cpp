@@ -240,6 +240,9 @@ constexpr double kMinParticleSizeM = 1e-6;        // 1 um: below it grains coher
 constexpr double kMaxParticleSizeM = 10;          // boulders
 constexpr double kMaxFeedSpeedMPerS = 100;
 constexpr double kMaxFeedSpinRadPerS = 1e4;
+constexpr double kMinContainerSizeM = 1e-6;       // container lengths, as the particles'
+constexpr double kMaxContainerSizeM = 1e4;        // 10 km: past it float Bullet cannot place a sphere
+constexpr double kMaxSteps = 1e12;                // a century at 3 us a step
 constexpr int kMaxIterations = 10000;             // the accuracy study finds no gain past 50
 constexpr int kMaxSubsteps = 1000;
 // Counts are held in int: far below 2^31, so that batch arithmetic cannot overflow; 10^8
@@ -251,6 +254,47 @@ std::string approx(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", x);
   return text;
+}
+
+// Container lengths in metres that a run can hold (the range checks above refuse <= 0).
+void check_container_sizes(Checker& c, const ContainerSpec& k) {
+  auto length = [&](const std::string& key, double x) {
+    if (std::isfinite(x) && x > 0 && !(x >= kMinContainerSizeM && x <= kMaxContainerSizeM)) {
+      c.within(key, x, kMinContainerSizeM, kMaxContainerSizeM);
+    }
+  };
+  switch (k.kind) {
+    case ContainerKind::Box:
+      for (double x : k.size_m) {
+        if (std::isfinite(x) && x > 0 && !(x >= kMinContainerSizeM && x <= kMaxContainerSizeM)) {
+          c.fail_at("container.size", "container.kind",
+                    "must have all 3 components in [" + shortest_number(kMinContainerSizeM) + ", " +
+                        shortest_number(kMaxContainerSizeM) + "] m (got " + shortest_number(x) + ")");
+          break;
+        }
+      }
+      break;
+    case ContainerKind::Cylinder:
+      length("container.radius", k.radius_m);
+      length("container.height", k.height_m);
+      break;
+    case ContainerKind::Hull:
+      for (const auto& v : k.vertices_m) {
+        for (double x : v) {
+          if (!(std::abs(x) <= kMaxContainerSizeM)) {
+            c.fail_at("container.vertices", "container.kind",
+                      "must have coordinates within +-" + shortest_number(kMaxContainerSizeM) + " m (got " +
+                          shortest_number(x) + ")");
+            return;
+          }
+        }
+      }
+      break;
+    case ContainerKind::Mesh:
+      break;  // its size is known once the file is read
+    default:
+      length("container.edge", k.edge_m);
+  }
 }
 
 void check(Checker& c, const ScenarioSpec& s) {
@@ -271,6 +315,7 @@ void check(Checker& c, const ScenarioSpec& s) {
       c.within("materials." + m.name + ".density", rho, kMinDensityKgPerM3, kMaxDensityKgPerM3);
     }
   }
+  check_container_sizes(c, s.container);
   if (s.particles.count > kMaxParticleCount) c.within_count("particles.count", s.particles.count, 1, kMaxParticleCount);
   if (s.feed.batch > kMaxParticleCount) c.within_count("feed.batch", s.feed.batch, 1, kMaxParticleCount);
   if (s.feed.speed_m_per_s > kMaxFeedSpeedMPerS) c.within("feed.speed", s.feed.speed_m_per_s, 0, kMaxFeedSpeedMPerS);
@@ -297,6 +342,10 @@ void check(Checker& c, const ScenarioSpec& s) {
                  " m at " + shortest_number(g) + " m/s^2), or the steps do not resolve the motion",
              dt);
     }
+  }
+  if (s.stop.time_s && std::isfinite(*s.stop.time_s) && *s.stop.time_s > 0 && *s.stop.time_s / dt > kMaxSteps) {
+    c.fail("stop.time", "must be <= " + approx(kMaxSteps * dt) + " s: more would be over 10^12 steps of solver.timestep = " +
+                            shortest_number(dt) + " s", *s.stop.time_s);
   }
   if (std::isfinite(s.feed.interval_s) && s.feed.interval_s > 0 && dt > s.feed.interval_s) {
     c.fail("solver.timestep", "must be <= feed.interval = " + shortest_number(s.feed.interval_s) + " s, or batches are fed between steps", dt);

@@ -229,6 +229,12 @@ const test::BadInput kValidateBadInputs[] = {
     {"AbsurdSubsteps", "[solver]\nsubsteps = 5000\n", 2, 12, "solver.substeps", "solver.substeps must be in [1, 1000] (got 5000)"},
     {"AbsurdFeedSpeed", "[feed]\nspeed = 1000\n", 2, 9, "feed.speed", "feed.speed must be in [0, 100] m/s (got 1000)"},
     {"AbsurdFeedSpin", "[feed]\nspin = 1e6\n", 2, 8, "feed.spin", "feed.spin must be in [0, 10000] rad/s (got 1e6)"},
+    {"AbsurdContainerEdge", "[container]\nedge = 1e300\n", 2, 8, "container.edge",
+     "container.edge must be in [1e-6, 10000] m (got 1e300)"},
+    {"AbsurdCylinderRadius", "[container]\nkind = \"cylinder\"\nradius = 1e5\n", 3, 10, "container.radius",
+     "container.radius must be in [1e-6, 10000] m (got 1e5)"},
+    {"StopTimeOfTooManySteps", "[stop]\ntime = 1e300\n", 2, 8, "stop.time",
+     "stop.time must be <= 1e+09 s: more would be over 10^12 steps of solver.timestep = 0.001 s (got 1e300)"},
     {"RenderLargerThanTheRendererDraws", "[render]\nwidth = 8192\nsupersample = 3\n", 2, 9, "render.width",
      "render.width times render.supersample (3) must be <= 16384 px, the largest image the renderer can draw (got 8192)"},
 };
