@@ -145,6 +145,32 @@ TEST(Interrupt, ASweepKilledHardTakesItsRunsWithItAndResumesEveryPoint) {
   EXPECT_EQ(read_text(out + "/points/0001/packing.dump"), read_text(dir.file("alone/packing.dump")));
 }
 
+TEST(Interrupt, ASweepStoppedWithCtrlCResumesEveryPointAndRerunsNoneThatFinished) {
+  TempDir dir;
+  const std::string out = dir.file("c");
+  // Three points, two at a time: the first two are stopped mid-run, the third never starts.
+  const std::vector<std::string> args = {"sweep", kScenario, "--seeds", "3", "--set", "particles.count=300", "--jobs", "2",
+                                         "--out", out};
+  const pid_t sweep = start_packsim(args);
+  ASSERT_TRUE(wait_for_lines(out + "/points/0000/timeseries.csv", 3));
+  ASSERT_TRUE(wait_for_lines(out + "/points/0001/timeseries.csv", 3));
+  kill(sweep, SIGINT);
+  EXPECT_EQ(wait_status(sweep), 130);
+  for (const char* p : {"0000", "0001"}) {
+    EXPECT_EQ(summary_of(out + "/points/" + p)["status"], "interrupted") << p;
+    EXPECT_TRUE(file_exists(out + "/points/" + std::string(p) + "/checkpoint.txt")) << p;
+  }
+  EXPECT_FALSE(file_exists(out + "/points/0002/summary.json"));
+  const CommandResult again = run_packsim("sweep " + kScenario + " --seeds 3 --set particles.count=300 --jobs 2 --out " + out);
+  ASSERT_EQ(again.exit_status, 0) << again.output;
+  const auto rows = csv_rows(read_text(out + "/table.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  for (size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][2], "settled") << i;
+  // Run a third time: nothing is run again.
+  const CommandResult third = run_packsim("sweep " + kScenario + " --seeds 3 --set particles.count=300 --jobs 2 --out " + out);
+  EXPECT_NE(third.output.find("3 point(s) already finished, not run again"), std::string::npos) << third.output;
+}
+
 TEST(FullDisk, AWriteThatFailsEndsTheRunSayingSoAndKeepsWhatWasWritten) {
   TempDir dir;
   const std::string out = dir.file("r");
