@@ -91,6 +91,12 @@ constexpr long long kMaxAtoms = 1000000000;
 
 std::string quoted(const std::string& word) { return "'" + printable(word, 40) + "'"; }
 
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", v);
+  return text;
+}
+
 // A whole-word integer ("12", not "12abc", "1e3" or "1.5").
 bool parse_integer(const std::string& text, long long& out) {
   if (text.empty() || text.size() > 20) return false;
@@ -129,10 +135,10 @@ ParticleRecord particle_of(const std::vector<double>& values, const int (&ci)[13
   auto get = [&](int idx, double fallback) { return idx >= 0 ? values[size_t(idx)] : fallback; };
   const double id = get(ci[0], 0), type = get(ci[1], 1);
   if (!(id >= 1 && id <= kMaxId && id == std::floor(id))) {
-    fail(name, line, "id must be an integer 1 ... 2147483647 (got " + printable(std::to_string(id), 40) + ")");
+    fail(name, line, "id must be an integer 1 ... 2147483647 (got " + short_number(id) + ")");
   }
   if (!(type >= 1 && type <= kMaxId && type == std::floor(type))) {
-    fail(name, line, "type must be an integer >= 1, the material index (got " + printable(std::to_string(type), 40) + ")");
+    fail(name, line, "type must be an integer >= 1, the material index (got " + short_number(type) + ")");
   }
   ParticleRecord p;
   p.id = int(id);
@@ -141,14 +147,14 @@ ParticleRecord particle_of(const std::vector<double>& values, const int (&ci)[13
   p.orientation = Eigen::Quaterniond(get(ci[5], 1), get(ci[6], 0), get(ci[7], 0), get(ci[8], 0));
   if (!(std::abs(p.orientation.norm() - 1) <= kUnitQuaternionTolerance)) {
     fail(name, line, "the quaternion (quatw quati quatj quatk) must be a unit one (its norm is " +
-                         std::to_string(p.orientation.norm()) + ")");
+                         short_number(p.orientation.norm()) + ")");
   }
   p.radius_m = get(ci[9], 0);
   p.half_extents_m = {get(ci[10], 0), get(ci[11], 0), get(ci[12], 0)};
   const double sizes[] = {p.radius_m, p.half_extents_m.x(), p.half_extents_m.y(), p.half_extents_m.z()};
   for (double size_m : sizes) {
     if (!(size_m >= 0 && size_m <= kMaxParticleSizeM)) {
-      fail(name, line, "radius and shapex/y/z must be 0 ... 1000 m (got " + std::to_string(size_m) + ")");
+      fail(name, line, "radius and shapex/y/z must be 0 ... 1000 m (got " + short_number(size_m) + ")");
     }
   }
   return p;
@@ -161,8 +167,12 @@ std::vector<DumpFrame> read_lammps_dump(std::istream& in, const std::string& nam
   LineReader r{in, name};
   std::string line;
   while (r.next(line)) {
+    // A UTF-8 byte-order mark before the first item, as some editors write one.
+    if (r.line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (line.empty()) continue;
-    if (line.rfind("ITEM: TIMESTEP", 0) != 0) fail(name, r.line_no, "expected 'ITEM: TIMESTEP', found " + quoted(line));
+    if (words_of(line) != std::vector<std::string>{"ITEM:", "TIMESTEP"}) {
+      fail(name, r.line_no, "expected 'ITEM: TIMESTEP', found " + quoted(line));
+    }
     DumpFrame frame;
     const std::string step = r.expect("a timestep");
     long long step_value = 0;
@@ -190,13 +200,15 @@ std::vector<DumpFrame> read_lammps_dump(std::istream& in, const std::string& nam
     const std::string header = r.expect("ITEM: ATOMS");
     if (header.rfind("ITEM: ATOMS", 0) != 0) fail(name, r.line_no, "expected 'ITEM: ATOMS ...'");
     const std::vector<std::string> columns = words_of(header.substr(11));
-    auto column_index = [&](const std::string& c) -> int {
+    auto column_index = [&](const std::string& c) -> int {  // the standard columns only: a few lookups
       for (size_t i = 0; i < columns.size(); ++i)
         if (columns[i] == c) return int(i);
       return -1;
     };
-    for (size_t i = 0; i < columns.size(); ++i) {
-      if (column_index(columns[i]) != int(i)) fail(name, r.line_no, "column " + quoted(columns[i]) + " is named twice");
+    std::set<std::string> named;
+    for (const std::string& c : columns) {
+      if (!named.insert(c).second) fail(name, r.line_no, "column " + quoted(c) + " is named twice");
+      if (printable(c, c.size()) != c) fail(name, r.line_no, "column name " + quoted(c) + " holds control characters");
     }
     for (const char* required : {"id", "x", "y", "z"}) {
       if (column_index(required) < 0)

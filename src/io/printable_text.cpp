@@ -23,6 +23,21 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
   return n;
 }
 
+// The code point of the valid n-byte sequence at text[i].
+unsigned long code_point(std::string_view text, std::size_t i, std::size_t n) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  unsigned long code = n == 1 ? byte(i) : n == 2 ? (byte(i) & 0x1F) : n == 3 ? (byte(i) & 0x0F) : (byte(i) & 0x07);
+  for (std::size_t k = 1; k < n; ++k) code = (code << 6) | (byte(i + k) & 0x3F);
+  return code;
+}
+
+// Code points a terminal acts on rather than shows: C1 controls (CSI, OSC are escapes on
+// their own) and the bidirectional overrides that reorder what follows them.
+bool is_invisible_control(unsigned long code) {
+  return (code >= 0x80 && code <= 0x9F) || code == 0x200E || code == 0x200F || (code >= 0x202A && code <= 0x202E) ||
+         (code >= 0x2066 && code <= 0x2069);
+}
+
 }  // namespace
 
 std::string printable(std::string_view text, std::size_t max_chars) {
@@ -32,11 +47,15 @@ std::string printable(std::string_view text, std::size_t max_chars) {
     if (chars == max_chars) return out + "...";
     const std::size_t n = utf8_length(text, i);
     const unsigned char c = static_cast<unsigned char>(text[i]);
+    char escaped[16];
     if (n == 0 || (n == 1 && ((c < 0x20 && c != '\t') || c == 0x7F))) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02X", unsigned(c));
-      out += hex;
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", unsigned(c));
+      out += escaped;
       ++i;
+    } else if (n > 1 && is_invisible_control(code_point(text, i, n))) {
+      std::snprintf(escaped, sizeof escaped, "\\u%04lX", code_point(text, i, n));
+      out += escaped;
+      i += n;
     } else {
       out.append(text.substr(i, n));
       i += n;

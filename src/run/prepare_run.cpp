@@ -1,5 +1,6 @@
 #include "run/prepare_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -58,6 +59,24 @@ void check_capacity(const ScenarioSpec& s, const Container& c, Diagnostics& diag
   }
 }
 
+// A run of more steps than a century of wall time is a typo (a step of 1e-300 s, a stop.time
+// of 1e300 s); checked on the resolved stop.time, which defaults from the feed.
+constexpr double kMaxSteps = 1e12;
+
+void check_steps(const ScenarioSpec& s, Diagnostics& diag) {
+  const double steps = s.stop.time_s.value() / s.solver.timestep_s;
+  if (!(steps <= kMaxSteps)) {
+    const std::string key = s.locations.count("stop.time") ? "stop.time" : "solver.timestep";
+    diag.error(location_of(s, key), key,
+               "gives " + fmt(steps) + " steps (stop.time " + fmt(s.stop.time_s.value()) + " s / solver.timestep " +
+                   fmt(s.solver.timestep_s) + " s), more than 10^12; a run must end within a century");
+  }
+  if (s.stop.time_s.value() < s.solver.timestep_s) {
+    diag.error(location_of(s, "stop.time"), "stop.time",
+               "must be >= solver.timestep = " + fmt(s.solver.timestep_s) + " s (got " + fmt(s.stop.time_s.value()) + ")");
+  }
+}
+
 // Shaking wider than the container itself moves the walls through the bed: no experiment.
 void check_shaking_fits(const ScenarioSpec& s, const Container& c, Diagnostics& diag) {
   if (!s.vibration.amplitude_m) return;
@@ -65,6 +84,15 @@ void check_shaking_fits(const ScenarioSpec& s, const Container& c, Diagnostics& 
   if (*s.vibration.amplitude_m > extent_m) {
     diag.error(location_of(s, "vibration.amplitude"), "vibration.amplitude",
                "must be <= " + fmt(extent_m) + " m, the container's largest extent (got " + fmt(*s.vibration.amplitude_m) + ")");
+  }
+}
+
+// The built container's size, whatever it was built from (a mesh's scale, hull vertices).
+void check_container_extent(const Container& c, const ScenarioSpec& s, Diagnostics& diag) {
+  const double extent_m = (c.bounds_m().hi - c.bounds_m().lo).maxCoeff();
+  if (!(extent_m >= 1e-6 && extent_m <= 1e4)) {
+    const char* key = s.container.kind == ContainerKind::Mesh ? "container.scale" : "container.kind";
+    diag.error(location_of(s, key), key, "makes a container " + fmt(extent_m) + " m across; it must be 1e-6 ... 1e4 m");
   }
 }
 
@@ -87,7 +115,8 @@ void check_feed_fits(const ScenarioSpec& s, const Container& c, Diagnostics& dia
                             " m, feed height " + fmt(z) + " m)");
     return;
   }
-  const double needed = s.feed.batch * kPi * std::pow(br + 0.5 * s.feed.clearance_m, 2);
+  const int batch = std::min(s.feed.batch, s.particles.count);  // a batch never holds more than there are
+  const double needed = batch * kPi * std::pow(br + 0.5 * s.feed.clearance_m, 2);
   if (needed > kMaxFeedCoverage * area) {
     diag.error(location_of(s, "feed.batch"), "feed.batch",
                "feed.batch = " + std::to_string(s.feed.batch) + " particles cover " + fmt(needed) +
@@ -116,6 +145,8 @@ PreparedRun prepare_run(ScenarioSpec spec) {
   check_feed_fits(spec, *container, diag);
   if (diag.empty()) check_capacity(spec, *container, diag);  // a particle that does not fit says so first
   check_shaking_fits(spec, *container, diag);
+  check_steps(spec, diag);
+  check_container_extent(*container, spec, diag);
   if (!diag.empty()) throw InputError{diag};
   return PreparedRun{std::move(spec), std::move(*container)};
 }

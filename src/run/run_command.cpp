@@ -191,8 +191,20 @@ CheckpointFile checkpoint_to_resume(const std::string& dir, const ScenarioSpec& 
   CheckpointFile c;
   try {
     c = read_checkpoint(dir);
-  } catch (const std::runtime_error& e) {
+    check_resume_state(c.state);
+  } catch (const std::exception& e) {  // a number that is none, a section cut short
     bad_input(checkpoint_path(dir), "", e.what());
+  }
+  // The append-only outputs are cut back to their length at the checkpoint: a length they
+  // never had (a hand-edited checkpoint) would extend them with zeros instead.
+  for (const auto& [file, bytes] : {std::pair<std::string, std::int64_t>{"timeseries.csv", c.timeseries_bytes},
+                                    {"trajectory.dump", c.trajectory_bytes}}) {
+    const std::string path = dir + "/" + file;
+    const std::int64_t size = std::filesystem::exists(path) ? std::int64_t(std::filesystem::file_size(path)) : 0;
+    if (bytes < 0 || bytes > size) {
+      bad_input(checkpoint_path(dir), "", "the checkpoint says " + file + " held " + std::to_string(bytes) +
+                                              " bytes, but it holds " + std::to_string(size) + ": not this run's checkpoint");
+    }
   }
   if (c.program_version != PACKSIM_VERSION) {
     bad_input(checkpoint_path(dir), "", "the checkpoint was written by packsim " + c.program_version +

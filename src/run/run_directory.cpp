@@ -31,6 +31,7 @@ void check_creatable(const std::string& dir) {
 
 std::string pick_run_directory(const std::optional<std::string>& out, const std::string& scenario_path, bool force) {
   if (out) {
+    if (out->empty()) refuse("expected a folder name (got an empty one)");
     const fs::path p(*out);
     if (!fs::exists(p)) return *out;
     if (!fs::is_directory(p)) refuse("'" + *out + "' exists and is not a directory");

@@ -287,6 +287,12 @@ class Loop {
         }
         s_.next_sample_s += ts_every;
       }
+      // A frame of a broken state is never written: the state is checked first.
+      const bool frame_due = s_.t_s >= s_.next_frame_s - half_step || s_.t_s >= s_.next_render_s - half_step;
+      if (frame_due && !state_is_sound(measure())) {
+        status = RunStatus::Failed;
+        break;
+      }
       if (s_.t_s >= s_.next_frame_s - half_step) {
         observer_.on_frame(take_snapshot(world_, container_, s_.steps, s_.t_s));
         s_.next_frame_s += frame_every;
@@ -442,6 +448,14 @@ class Loop {
 
   // Samples the time series; false (with failure_ set) when the state has broken.
   bool sample() {
+    const TimeseriesRow row = measure();
+    if (!state_is_sound(row)) return false;
+    observer_.on_sample(row);
+    return true;
+  }
+
+  // The time series' measures of the state now.
+  TimeseriesRow measure() const {
     TimeseriesRow row;
     row.t_s = s_.t_s;
     row.particles = world_.body_count();
@@ -452,9 +466,7 @@ class Loop {
     for (BodyId id = 0; id < world_.body_count(); ++id) row.eg += (world_.position_m(id).z() - wall_z - z0) / size_m_;
     row.awake = world_.awake_count();
     row.steps = s_.steps;
-    if (!state_is_sound(row)) return false;
-    observer_.on_sample(row);
-    return true;
+    return row;
   }
 
   // A blown-up state never reaches the outputs: a non-finite position or velocity, or more
@@ -518,5 +530,7 @@ RunResult run_simulation(const PreparedRun& run, RunObserver& observer, const st
   if (resume_state) loop.resume(*resume_state);
   return loop.run();
 }
+
+void check_resume_state(const std::string& resume_state) { split_sections(resume_state); }
 
 }  // namespace packsim

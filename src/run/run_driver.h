@@ -89,6 +89,10 @@ RunResult run_simulation(const PreparedRun& run, RunObserver& observer,
                          const std::atomic<bool>* interrupt = nullptr,
                          const std::string* resume_state = nullptr);
 
+// Throws std::runtime_error ("checkpoint: ...") when `resume_state` is not a checkpoint's
+// state text (its sections missing or cut short): checked before a resume touches any file.
+void check_resume_state(const std::string& resume_state);
+
 // The container's walls, with the scenario's [container] contact material: exact planes for
 // a convex container, its triangle mesh otherwise.
 void add_container_walls(World& world, const Container& container, const ContainerSpec& spec);

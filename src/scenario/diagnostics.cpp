@@ -39,6 +39,7 @@ void Diagnostics::sort_by_location() {
 
 namespace {
 
+constexpr std::size_t kMaxErrorsShown = 50;       // a file of 10^5 typos is not printed whole
 constexpr std::size_t kMaxMessageChars = 400;     // a message quoting a long value is cut
 constexpr std::size_t kMaxSourceLineChars = 200;  // a longer source line is not shown
 
@@ -87,7 +88,12 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 std::string Diagnostics::render() const {
   std::string out;
+  std::size_t shown = 0;
   for (const Diagnostic& d : errors_) {
+    if (shown++ == kMaxErrorsShown) {
+      out += "... and " + std::to_string(errors_.size() - kMaxErrorsShown) + " more errors\n";
+      break;
+    }
     // What came from the user's file is quoted printably: a NUL or a terminal escape in a
     // scenario must not reach the terminal, and a line of a megabyte is not shown whole.
     out += printable(location_prefix(d.where) + "error: " + d.text(), kMaxMessageChars) + "\n";

@@ -14,18 +14,37 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(space) - b + 1);
 }
 
-// "a.b.c" -> {a, b, c}; nullopt when a part is empty ("a..b", ".a", "a.").
+// "a.b.c" -> {a, b, c}, with TOML's quoted parts: materials."glass beads".density ->
+// {materials, glass beads, density} (a dot inside quotes is part of the name). nullopt when a
+// part is empty ("a..b", ".a", "a.") or a quote is not closed.
 std::optional<std::vector<std::string>> split_key(const std::string& key) {
   std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = key.find('.', start);
-    std::string part = trim(key.substr(start, dot == std::string::npos ? dot : dot - start));
-    if (part.empty()) return std::nullopt;
-    parts.push_back(std::move(part));
-    if (dot == std::string::npos) return parts;
-    start = dot + 1;
+  std::string part;
+  bool quoted_part = false;
+  for (std::size_t i = 0; i <= key.size(); ++i) {
+    if (i == key.size() || key[i] == '.') {
+      const std::string name = quoted_part ? part : trim(part);
+      if (name.empty() && !quoted_part) return std::nullopt;
+      parts.push_back(name);
+      part.clear();
+      quoted_part = false;
+      continue;
+    }
+    if ((key[i] == '"' || key[i] == '\'') && trim(part).empty()) {
+      const std::size_t close = key.find(key[i], i + 1);
+      if (close == std::string::npos) return std::nullopt;
+      part = key.substr(i + 1, close - i - 1);
+      quoted_part = true;
+      i = close;
+      // Only spaces may follow a quoted part before the next dot.
+      while (i + 1 < key.size() && key[i + 1] == ' ') ++i;
+      if (i + 1 < key.size() && key[i + 1] != '.') return std::nullopt;
+      continue;
+    }
+    if (quoted_part) return std::nullopt;
+    part += key[i];
   }
+  return parts;
 }
 
 // VALUE parsed as the TOML document `v = VALUE`; nullopt unless that is exactly one key.

@@ -242,8 +242,14 @@ constexpr double kMaxFeedSpeedMPerS = 100;
 constexpr double kMaxFeedSpinRadPerS = 1e4;
 constexpr double kMinContainerSizeM = 1e-6;       // container lengths, as the particles'
 constexpr double kMaxContainerSizeM = 1e4;        // 10 km: past it float Bullet cannot place a sphere
-constexpr double kMaxSteps = 1e12;                // a century at 3 us a step
 constexpr int kMaxIterations = 10000;             // the accuracy study finds no gain past 50
+constexpr double kMaxFriction = 10;               // no real pair of surfaces grips 10 times its load
+constexpr double kMaxRollingFriction = 1;         // rolling torque beyond the normal force times radius
+constexpr double kMaxCfm = 1;                     // Bullet's constraint softness; 1e-3 is already soft
+constexpr double kMaxFraction = 1e6;              // feed fractions are relative: their sum must stay finite
+constexpr double kMaxMeshScale = 1e6, kMinMeshScale = 1e-6;  // km from mm, um from m
+// A step moves a thrown particle or a shaken wall at most a quarter of a particle size.
+constexpr double kMaxSizesPerStep = 0.25;
 constexpr int kMaxSubsteps = 1000;
 // Counts are held in int: far below 2^31, so that batch arithmetic cannot overflow; 10^8
 // particles would also take some 100 GiB.
@@ -254,6 +260,40 @@ std::string approx(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", x);
   return text;
+}
+
+template <class M>
+void check_surface_magnitudes(Checker& c, const std::string& prefix, const M& m) {
+  if (std::isfinite(m.friction) && m.friction > kMaxFriction) c.within(prefix + "friction", m.friction, 0, kMaxFriction);
+  if (std::isfinite(m.rolling_friction) && m.rolling_friction > kMaxRollingFriction) {
+    c.within(prefix + "rolling_friction", m.rolling_friction, 0, kMaxRollingFriction);
+  }
+}
+
+// A soft contact (a spring k and a damper c on a particle of mass m) must hold the particle
+// up: its own weight sinks it by at most a tenth of its size (m g / k). Bullet applies the
+// spring implicitly (as ERP and CFM), so a period shorter than a step is stable and only makes
+// the contact rigid; a stiffness past kMaxStiffnessNPerM (a hundred times a steel ball's) and
+// a damping ratio c / (2 sqrt(m k)) past 10 (a dashpot that never springs back) are typos.
+constexpr double kMaxStiffnessNPerM = 1e10;
+void check_soft_contact(Checker& c, const std::string& prefix, const MaterialSpec& m, const ScenarioSpec& s) {
+  if (!m.stiffness_n_per_m || !m.damping_n_s_per_m) return;
+  const double k = *m.stiffness_n_per_m, damping = *m.damping_n_s_per_m, size_m = particle_size_m(s.particles);
+  const double volume_m3 = s.particles.shape == ParticleShape::Sphere ? 0.5235987755982988 * size_m * size_m * size_m
+                                                                       : size_m * size_m * size_m;
+  const double mass_kg = m.density_kg_per_m3 * volume_m3;
+  if (!(std::isfinite(k) && k > 0 && std::isfinite(mass_kg) && mass_kg > 0)) return;
+  if (k > kMaxStiffnessNPerM) {
+    c.within(prefix + "stiffness", k, 0, kMaxStiffnessNPerM);
+  } else if (s.gravity_m_per_s2 > 0 && mass_kg * s.gravity_m_per_s2 / k > 0.1 * size_m) {
+    c.fail(prefix + "stiffness",
+           "must be >= " + approx(mass_kg * s.gravity_m_per_s2 / (0.1 * size_m)) +
+               " N/m: a particle's weight must not sink it into its support by more than a tenth of its size",
+           k);
+  }
+  if (std::isfinite(damping) && damping > 20 * std::sqrt(mass_kg * k)) {
+    c.fail(prefix + "damping", "must be <= " + approx(20 * std::sqrt(mass_kg * k)) + " N s/m, 10 times critical damping", damping);
+  }
 }
 
 // Container lengths in metres that a run can hold (the range checks above refuse <= 0).
@@ -310,10 +350,23 @@ void check(Checker& c, const ScenarioSpec& s) {
     c.within(key, size_m, kMinParticleSizeM, kMaxParticleSizeM);
   }
   for (const MaterialSpec& m : s.materials) {
+    const std::string p = "materials." + m.name + ".";
     const double rho = m.density_kg_per_m3;
     if (std::isfinite(rho) && rho > 0 && !(rho >= kMinDensityKgPerM3 && rho <= kMaxDensityKgPerM3)) {
-      c.within("materials." + m.name + ".density", rho, kMinDensityKgPerM3, kMaxDensityKgPerM3);
+      c.within(p + "density", rho, kMinDensityKgPerM3, kMaxDensityKgPerM3);
     }
+    check_surface_magnitudes(c, p, m);
+    if (std::isfinite(m.fraction) && m.fraction > kMaxFraction) c.within(p + "fraction", m.fraction, 0, kMaxFraction);
+    check_soft_contact(c, p, m, s);
+  }
+  check_surface_magnitudes(c, "container.", s.container.wall);
+  if (s.solver.cfm > kMaxCfm && std::isfinite(s.solver.cfm)) c.within("solver.cfm", s.solver.cfm, 0, kMaxCfm);
+  if (s.container.kind == ContainerKind::Mesh && std::isfinite(s.container.scale) && s.container.scale > 0 &&
+      !(s.container.scale >= kMinMeshScale && s.container.scale <= kMaxMeshScale)) {
+    c.within("container.scale", s.container.scale, kMinMeshScale, kMaxMeshScale);
+  }
+  if (s.container.file.find('\0') != std::string::npos) {
+    c.fail_at("container.file", "container.file", "must be a file name without NUL characters");
   }
   check_container_sizes(c, s.container);
   if (s.particles.count > kMaxParticleCount) c.within_count("particles.count", s.particles.count, 1, kMaxParticleCount);
@@ -343,9 +396,24 @@ void check(Checker& c, const ScenarioSpec& s) {
              dt);
     }
   }
-  if (s.stop.time_s && std::isfinite(*s.stop.time_s) && *s.stop.time_s > 0 && *s.stop.time_s / dt > kMaxSteps) {
-    c.fail("stop.time", "must be <= " + approx(kMaxSteps * dt) + " s: more would be over 10^12 steps of solver.timestep = " +
-                            shortest_number(dt) + " s", *s.stop.time_s);
+  if (size_ok) {
+    const double throw_m_per_s = s.feed.speed_m_per_s + s.feed.spin_rad_per_s * size_m / 2;
+    const bool throw_in_range = s.feed.speed_m_per_s <= kMaxFeedSpeedMPerS && s.feed.spin_rad_per_s <= kMaxFeedSpinRadPerS;
+    if (throw_in_range && std::isfinite(throw_m_per_s) && throw_m_per_s * dt > kMaxSizesPerStep * size_m) {
+      c.fail("feed.speed",
+             "must be <= " + approx(kMaxSizesPerStep * size_m / dt) + " m/s (with feed.spin's rim speed): a step of " +
+                 shortest_number(dt) + " s must not move a thrown particle more than a quarter of its size",
+             s.feed.speed_m_per_s);
+    }
+    if (s.vibration.amplitude_m && std::isfinite(*s.vibration.amplitude_m)) {
+      const double wall_m_per_s = 6.283185307179586 * s.vibration.frequency_hz * *s.vibration.amplitude_m;
+      if (std::isfinite(wall_m_per_s) && wall_m_per_s * dt > kMaxSizesPerStep * size_m) {
+        c.fail("vibration.amplitude",
+               "must be <= " + approx(kMaxSizesPerStep * size_m / (dt * 6.283185307179586 * s.vibration.frequency_hz)) +
+                   " m: the shaken walls' peak speed 2 pi f A must move them at most a quarter of a particle size a step",
+               *s.vibration.amplitude_m);
+      }
+    }
   }
   if (std::isfinite(s.feed.interval_s) && s.feed.interval_s > 0 && dt > s.feed.interval_s) {
     c.fail("solver.timestep", "must be <= feed.interval = " + shortest_number(s.feed.interval_s) + " s, or batches are fed between steps", dt);

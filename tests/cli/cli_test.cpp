@@ -228,8 +228,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "the particles that fit below the rim at the densest packing"},
         BadInput{"step_longer_than_the_feed", kBase + "[solver]\ntimestep = 0.004\n[feed]\ninterval = 0.003\n", "5:12",
                  "solver.timestep", "must be <= feed.interval = 0.003 s"},
-        BadInput{"shaking_wider_than_the_container", kBase + "[vibration]\namplitude = 1\n", "5:13",
+        BadInput{"shaking_wider_than_the_container", kBase + "[vibration]\namplitude = 0.2\nfrequency = 0.5\n", "5:13",
                  "vibration.amplitude", "the container's largest extent"},
+        BadInput{"steps_past_a_century", kBase + "[solver]\ntimestep = 1e-12\n", "5:12", "solver.timestep",
+                 "more than 10^12; a run must end within a century"},
         BadInput{"count_near_int_max", kBase + "[particles]\ncount = 2147483000\n[feed]\nbatch = 2\n", "5:9",
                  "particles.count", "must be in [1, 100000000]"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });

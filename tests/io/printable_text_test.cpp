@@ -16,6 +16,12 @@ TEST(Printable, ControlBytesAndBrokenUtf8AreEscapedAndUtf8Kept) {
   EXPECT_EQ(printable("\xed\xa0\x80"), "\\xED\\xA0\\x80");              // a surrogate
 }
 
+TEST(Printable, C1ControlsAndBidiOverridesAreEscaped) {
+  EXPECT_EQ(printable("\xc2\x9b" "2J"), "\\u009B2J");          // CSI, a terminal escape on its own
+  EXPECT_EQ(printable("a\xe2\x80\xae" "b"), "a\\u202Eb");      // right-to-left override
+  EXPECT_EQ(printable("\xc2\xa0"), "\xc2\xa0");                 // no-break space is shown
+}
+
 TEST(Printable, LongTextIsCut) {
   EXPECT_EQ(printable(std::string(100, 'x'), 10), std::string(10, 'x') + "...");
   EXPECT_EQ(printable(std::string(10, 'x'), 10), std::string(10, 'x'));

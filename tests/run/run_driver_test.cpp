@@ -178,8 +178,17 @@ namespace {
 TEST(BrokenState, ANonFiniteStateStopsTheRunNamingTheStepAndParticle) {
   PreparedRun run = prepared(hsp_scenario(3));
   run.spec.gravity_m_per_s2 = 1e308;
-  Collected seen;
+  run.spec.output.trajectory_interval_s = 0.001;  // a frame every step: none may show the break
+  struct Seen : Collected {
+    int broken_frames = 0, frames = 0;
+    void on_frame(const Snapshot& s) override {
+      ++frames;
+      for (const ParticleRecord& p : s.particles) broken_frames += !p.position_m.allFinite();
+    }
+  } seen;
   const RunResult r = run_simulation(run, seen);
+  EXPECT_GT(seen.frames, 0);
+  EXPECT_EQ(seen.broken_frames, 0) << "a frame of the broken state was written";
   EXPECT_EQ(r.status, RunStatus::Failed);
   EXPECT_NE(r.failure.find("at step "), std::string::npos) << r.failure;
   EXPECT_NE(r.failure.find("particle 1"), std::string::npos) << r.failure;

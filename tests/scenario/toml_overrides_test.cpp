@@ -77,6 +77,18 @@ TEST(Overrides, ReplaceFileValues) {
   EXPECT_EQ(s.particles.diameter_m, 1e-3);
 }
 
+TEST(Overrides, AQuotedKeyPartNamesTheMaterialItQuotes) {
+  // Once taken as a new material named "\"glass beads\"", silently making a mixture.
+  const char* text = "[particles]\ncount = 10\n[materials.\"glass beads\"]\ndensity = 2500\n";
+  const ScenarioSpec s = read_with({"materials.\"glass beads\".density=7800"}, text);
+  ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_EQ(s.materials[0].name, "glass beads");
+  EXPECT_EQ(s.materials[0].density_kg_per_m3, 7800);
+  const ScenarioSpec dotted = read_with({"materials.'a.b'.density=1000"}, text);
+  ASSERT_EQ(dotted.materials.size(), 2u);
+  EXPECT_FALSE(errors_with({"materials.\"glass beads.density=1"}, text).empty()) << "an unclosed quote";
+}
+
 TEST(Overrides, BareWordIsAString) {
   const ScenarioSpec s = read_with({"container.kind=cylinder", "container.file=meshes/a b.stl",
                                     "particles.shape= cube "});

@@ -208,7 +208,7 @@ const test::BadInput kValidateBadInputs[] = {
      "(0.005 m at 9.81 m/s^2), or the steps do not resolve the motion (got 0.01)"},
     {"TimestepLongerThanTheFeedInterval", "[solver]\ntimestep = 0.004\n[feed]\ninterval = 0.003\n", 2, 12,
      "solver.timestep", "solver.timestep must be <= feed.interval = 0.003 s, or batches are fed between steps (got 0.004)"},
-    {"ShakingPeriodOfTooFewSteps", "[vibration]\namplitude = 0.001\nfrequency = 200\n", 3, 13, "vibration.frequency",
+    {"ShakingPeriodOfTooFewSteps", "[vibration]\namplitude = 0.0005\nfrequency = 200\n", 3, 13, "vibration.frequency",
      "vibration.frequency must be <= 100 Hz: one period must span at least 10 steps of solver.timestep = 0.001 s "
      "(it spans 5) (got 200)"},
     {"TrajectoryBelowTheStep", "[output]\ntrajectory_interval = 1e-300\n", 2, 23, "output.trajectory_interval",
@@ -233,8 +233,22 @@ const test::BadInput kValidateBadInputs[] = {
      "container.edge must be in [1e-6, 10000] m (got 1e300)"},
     {"AbsurdCylinderRadius", "[container]\nkind = \"cylinder\"\nradius = 1e5\n", 3, 10, "container.radius",
      "container.radius must be in [1e-6, 10000] m (got 1e5)"},
-    {"StopTimeOfTooManySteps", "[stop]\ntime = 1e300\n", 2, 8, "stop.time",
-     "stop.time must be <= 1e+09 s: more would be over 10^12 steps of solver.timestep = 0.001 s (got 1e300)"},
+    {"ThrowFasterThanTheStepsFollow", "[feed]\nspeed = 5\n", 2, 9, "feed.speed",
+     "feed.speed must be <= 1.25 m/s (with feed.spin's rim speed): a step of 0.001 s must not move a thrown particle "
+     "more than a quarter of its size (got 5)"},
+    {"WallsFasterThanTheStepsFollow", "[vibration]\namplitude = 0.01\nfrequency = 30\n", 2, 13, "vibration.amplitude",
+     "vibration.amplitude must be <= 0.00663 m: the shaken walls' peak speed 2 pi f A must move them at most a quarter "
+     "of a particle size a step (got 0.01)"},
+    {"AbsurdStiffness", "[materials.a]\nstiffness = 1e308\ndamping = 0\n", 2, 13, "materials.a.stiffness",
+     "materials.a.stiffness must be in [0, 1e10] N/m (got 1e308)"},
+    {"StiffnessThatCannotHoldTheWeight", "[materials.a]\nstiffness = 1\ndamping = 0\n", 2, 13, "materials.a.stiffness",
+     "materials.a.stiffness must be >= 3.21 N/m: a particle's weight must not sink it into its support by more than a "
+     "tenth of its size (got 1)"},
+    {"AbsurdFriction", "[materials.a]\nfriction = 1e308\n", 2, 12, "materials.a.friction",
+     "materials.a.friction must be in [0, 10] (got 1e308)"},
+    {"AbsurdCfm", "[solver]\ncfm = 2\n", 2, 7, "solver.cfm", "solver.cfm must be in [0, 1] (got 2)"},
+    {"AbsurdFraction", "[materials.a]\nfraction = 1e308\n", 2, 12, "materials.a.fraction",
+     "materials.a.fraction must be in [0, 1e6] (got 1e308)"},
     {"RenderLargerThanTheRendererDraws", "[render]\nwidth = 8192\nsupersample = 3\n", 2, 9, "render.width",
      "render.width times render.supersample (3) must be <= 16384 px, the largest image the renderer can draw (got 8192)"},
 };
