@@ -23,6 +23,9 @@ find_package(nanoflann REQUIRED)
 # Voro++ ships neither a CMake nor a pkg-config file.
 find_path(VORO_INCLUDE_DIR voro++.hh PATH_SUFFIXES voro++ REQUIRED)
 find_library(VORO_LIBRARY voro++ REQUIRED)
+# qhull's reentrant C library (libqhull-dev: Qhull::qhull_r) builds the convex containers'
+# hulls in O(n log n); the brute force it replaced took 55 s for a 512-sided cylinder.
+find_package(Qhull REQUIRED CONFIG)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -35,6 +38,7 @@ target_compile_definitions(packsim_core PUBLIC PACKSIM_VERSION="${PROJECT_VERSIO
 target_link_libraries(packsim_core PUBLIC Eigen3::Eigen assimp::assimp tomlplusplus::tomlplusplus
                                           nlohmann_json::nlohmann_json Threads::Threads nanoflann::nanoflann
                                           ${VORO_LIBRARY})
+target_link_libraries(packsim_core PRIVATE Qhull::qhull_r)
 target_include_directories(packsim_core PRIVATE ${VORO_INCLUDE_DIR})
 
 # packsim_sim_<precision>: the only Bullet user (src/sim), compiled once per Bullet precision.

@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev libassimp-dev libtomlplusplus-dev libcli11-dev
   nlohmann-json3-dev libgtest-dev libnanoflann-dev voro++-dev
+  libqhull-dev                # src/geometry/convex_hull.cpp: the containers' hulls
   libbenchmark-dev
   libosmesa6-dev libpng-dev   # render/: offscreen OpenGL (no display or GPU) and PNG
   gnuplot-nox ffmpeg          # run time only: packsim figures, the MP4 of [render] frames

@@ -1,6 +1,8 @@
-// Convex hull of a small point set as its face planes (outward normals here, unlike Plane's
-// inward convention, because a hull has no inside yet). Exact enough for containers of up to
-// a few hundred vertices: every face is checked against every point.
+// Convex hull of a point set as its face planes (outward normals here, unlike Plane's inward
+// convention, because a hull has no inside yet). qhull finds the facets in O(n log n)
+// expected; a face is then every point within 1e-9 of the extent of a plane through three of
+// them that has no point beyond it, coplanar facets merged to that tolerance. 10 000 points
+// take well under a second (docs/performance.md, "Building containers").
 #pragma once
 
 #include <vector>
@@ -11,14 +13,17 @@
 
 namespace packsim {
 
+// The faces come in a fixed order, the same for the same points every time: by the first
+// triple (i < j < k, in index order) of their points that spans them.
 struct HullFace {
   Eigen::Vector3d outward_normal;  // unit
   double offset_m;                 // outward_normal.dot(p) == offset_m on the face
-  std::vector<int> vertices;       // indices of the input points on this face
+  std::vector<int> vertices;       // indices of the input points on this face, ascending
 };
 
 // Throws GeometryError(key "container.vertices") when the points do not span a volume
-// (fewer than 4 points, all coplanar, or a relative thickness below 1e-9).
+// (fewer than 4 points, all collinear or coplanar, or a relative thickness below 1e-9), and
+// std::runtime_error if qhull fails on points that do (an internal failure).
 std::vector<HullFace> convex_hull_faces(const std::vector<Eigen::Vector3d>& points);
 
 // Indices of the hull's corners: points on three or more faces (so not the points inside a
