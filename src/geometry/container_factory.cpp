@@ -1,9 +1,11 @@
 #include "geometry/container_factory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
+#include "geometry/convex_hull.h"
 #include "geometry/geometry_error.h"
 #include "geometry/mesh_loader.h"
 #include "geometry/table1.h"
@@ -30,6 +32,14 @@ Container tetrahedron_container(const char* kind, const Tetrahedron& t) {
 }
 
 }  // namespace
+
+int max_cylinder_sides(double radius_m, double height_m) {
+  // The vertex after a side face's two lies r (1 - cos(3 pi/n) / cos(pi/n)) ~ 4 pi^2 r / n^2
+  // inside its plane; the hull's tolerance is kHullRelativeTolerance of the extent,
+  // max(2 r, h). Twice the tolerance gives n <= pi sqrt(2 r / (tolerance x extent)).
+  const double extent_m = std::max(2 * radius_m, height_m);
+  return static_cast<int>(kPi * std::sqrt(2 * radius_m / (kHullRelativeTolerance * extent_m)));
+}
 
 Container build_container(const ContainerSpec& spec, const std::string& scenario_dir) {
   const char* kind = to_string(spec.kind);
@@ -61,6 +71,11 @@ Container build_container(const ContainerSpec& spec, const std::string& scenario
       if (spec.sides < 3) {
         throw GeometryError("container.sides", "container.sides must be >= 3 (got " +
                                                    std::to_string(spec.sides) + ")");
+      }
+      const int most_sides = max_cylinder_sides(spec.radius_m, spec.height_m);
+      if (spec.sides > most_sides) {
+        throw GeometryError("container.sides", "container.sides must be <= " + std::to_string(most_sides) +
+                                                   " (got " + std::to_string(spec.sides) + ")");
       }
       // Circumscribed prism: vertices at r / cos(pi/n), so each side face is tangent to the
       // circle of radius r (the prism holds the cylinder). Face k faces angle 2 pi k / n.

@@ -18,4 +18,11 @@ namespace packsim {
 // scenario_dir unless absolute (or scenario_dir is empty).
 Container build_container(const ContainerSpec& spec, const std::string& scenario_dir);
 
+// The most sides a cylinder of this radius and height can have (99 345 for 0.05 m by
+// 0.1 m): with more, the vertex next to a side face lies within twice the hull's tolerance
+// of that face's plane, so neighbouring sides could no longer be told apart, and the prism
+// differs from the true cylinder by less than that tolerance (25 pm for 0.05 m by 0.1 m):
+// more sides mean nothing physical.
+int max_cylinder_sides(double radius_m, double height_m);
+
 }  // namespace packsim

@@ -23,10 +23,6 @@ namespace {
 using Eigen::Vector3d;
 using Triple = std::array<int, 3>;
 
-// Distances below this fraction of the point set's extent count as zero: far above the
-// round-off of the plane fits (~1e-16 relative), far below any wall a user means.
-constexpr double kRelativeTolerance = 1e-9;
-
 double extent_of(const std::vector<Vector3d>& points) {
   Vector3d lo = points.front(), hi = points.front();
   for (const Vector3d& p : points) {
@@ -267,7 +263,7 @@ std::vector<HullFace> convex_hull_faces(const std::vector<Vector3d>& points) {
   if (n < 4) throw_flat("need at least 4 points (got " + std::to_string(n) + ")");
   const double extent = extent_of(points);
   if (!(extent > 0) || !std::isfinite(extent)) throw_flat("all points coincide or are not finite");
-  const double tol = kRelativeTolerance * extent;
+  const double tol = kHullRelativeTolerance * extent;
   require_volume(points, tol);
 
   // qhull finds the facets; the faces their corners lead to are the faces the brute-force
@@ -296,7 +292,7 @@ std::vector<HullFace> convex_hull_faces(const std::vector<Vector3d>& points) {
 
 std::vector<int> hull_corner_indices(const std::vector<Vector3d>& points,
                                      const std::vector<HullFace>& faces) {
-  const double tol = kRelativeTolerance * extent_of(points);
+  const double tol = kHullRelativeTolerance * extent_of(points);
   std::vector<int> count(points.size(), 0);
   for (const HullFace& f : faces)
     for (int i : f.vertices) ++count[i];

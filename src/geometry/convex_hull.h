@@ -13,6 +13,11 @@
 
 namespace packsim {
 
+// Distances below this fraction of the point set's extent (its largest side along x, y or z)
+// count as zero: far above the round-off of the plane fits (~1e-16 relative), far below any
+// wall a user means.
+constexpr double kHullRelativeTolerance = 1e-9;
+
 // The faces come in a fixed order, the same for the same points every time: by the first
 // triple (i < j < k, in index order) of their points that spans them.
 struct HullFace {

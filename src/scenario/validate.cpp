@@ -9,6 +9,7 @@
 #include <limits>
 #include <set>
 
+#include "geometry/container_factory.h"
 #include "scenario/number_format.h"
 #include "scenario/scenario_schema.h"
 
@@ -93,6 +94,18 @@ void check_container(Checker& c, const ContainerSpec& s) {
       c.greater("container.radius", s.radius_m, 0);
       c.greater("container.height", s.height_m, 0);
       c.at_least("container.sides", s.sides, 8);
+      // Only with a valid radius and height, which the bound is a function of.
+      if (std::isfinite(s.radius_m) && s.radius_m > 0 && std::isfinite(s.height_m) && s.height_m > 0) {
+        const int most = max_cylinder_sides(s.radius_m, s.height_m);
+        if (s.sides > most) {
+          c.fail_at("container.sides", "container.kind",
+                    "must be <= " + std::to_string(most) + " for radius " + shortest_number(s.radius_m) +
+                        " m and height " + shortest_number(s.height_m) +
+                        " m: with more, neighbouring sides come within 1e-9 of the container's size "
+                        "of one plane, which the hull merges, and the prism matches the cylinder "
+                        "closer than that (got " + std::to_string(s.sides) + ")");
+        }
+      }
       break;
     case ContainerKind::Hull:
       if (s.vertices_m.size() < 4) {

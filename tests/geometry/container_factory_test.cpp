@@ -65,7 +65,7 @@ TEST(ContainerFactory, BoxSpansItsSizeAboveZZero) {
 }
 
 TEST(ContainerFactory, CylinderPrismFacesAreTangentToTheCircle) {
-  for (int sides : {3, 8, 64}) {
+  for (int sides : {3, 8, 64, 2000}) {
     ContainerSpec s = spec_of(ContainerKind::Cylinder);
     s.radius_m = 0.05;
     s.height_m = 0.12;
@@ -91,6 +91,25 @@ TEST(ContainerFactory, CylinderPrismFacesAreTangentToTheCircle) {
     EXPECT_NEAR(c.feed_area_m2(0.06, 0.01), sides * rc * rc * std::tan(kPi / sides), 1e-14);
     EXPECT_NEAR(c.volume_below_m3(0.12), area * 0.12, 1e-15);
     EXPECT_DOUBLE_EQ(c.rim_height_m(), 0.12);
+  }
+}
+
+TEST(ContainerFactory, CylinderSidesStopWhereTheHullCannotTellThemApart) {
+  // pi sqrt(2 r / (1e-9 max(2 r, h))): pi sqrt(1e9) for r = 0.05 m, h = 0.1 m; a taller
+  // cylinder has a larger extent, so a coarser tolerance and fewer sides.
+  EXPECT_EQ(max_cylinder_sides(0.05, 0.1), 99345);
+  EXPECT_EQ(max_cylinder_sides(0.05, 0.01), 99345);
+  EXPECT_EQ(max_cylinder_sides(0.05, 1.0), static_cast<int>(kPi * std::sqrt(1e8)));
+  ContainerSpec s = spec_of(ContainerKind::Cylinder);
+  s.radius_m = 0.05;
+  s.height_m = 0.1;
+  s.sides = 99346;
+  try {
+    build_container(s, "");
+    ADD_FAILURE() << "no exception for 99346 sides";
+  } catch (const GeometryError& e) {
+    EXPECT_EQ(e.key, "container.sides");
+    EXPECT_EQ(std::string(e.what()), "container.sides must be <= 99345 (got 99346)");
   }
 }
 

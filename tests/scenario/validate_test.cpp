@@ -125,6 +125,9 @@ const test::BadInput kValidateBadInputs[] = {
      "container.height must be > 0 m (got -0.1)"},
     {"CylinderSides", "[container]\nkind = \"cylinder\"\nsides = 7\n", 3, 9, "container.sides",
      "container.sides must be >= 8 (got 7)"},
+    // pi sqrt(2 r / (1e-9 max(2 r, h))) = pi sqrt(1e9) = 99 345.9 for r = 0.05 m, h = 0.1 m.
+    {"CylinderSidesPastTheHullTolerance", "[container]\nkind = \"cylinder\"\nsides = 99346\n", 3, 9,
+     "container.sides", "container.sides must be <= 99345 for radius 0.05 m and height 0.1 m: with more"},
     {"HullTooFewVertices", "[container]\nkind = \"hull\"\nvertices = [[0,0,0],[1,0,0],[0,1,0]]\n", 3, 12,
      "container.vertices", "container.vertices must have at least 4 points to enclose a volume (got 3)"},
     {"HullWithoutVertices", "[container]\nkind = \"hull\"\n", 2, 8, "container.vertices",
