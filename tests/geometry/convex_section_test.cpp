@@ -1,7 +1,9 @@
 // convex_section() and polygon_area() (src/geometry/convex_section.cpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "geometry/container.h"
 #include "geometry/table1.h"
@@ -75,6 +77,34 @@ TEST(ConvexSection, HspSectionIsTheRightIsoscelesTriangle) {
       EXPECT_GT(signed_area(poly), 0.0);
       // Relative 1e-12: the two-pass clip leaves round-off of the section's own size.
       EXPECT_NEAR(polygon_area(poly), leg * leg / 2, 1e-12 * leg * leg / 2) << z << " " << c;
+    }
+  }
+}
+
+TEST(ConvexSection, ManySidedPrismInAnyWallOrderIsItsPolygon) {
+  // 5 000 walls tangent to the circle of radius r, shuffled so that each cuts the section in
+  // a different place: n r^2 tan(pi/n), 1e-14 relative (the shoelace sum's round-off over
+  // n vertices of size 0.05 m), n corners, counter-clockwise and convex.
+  const double kPi = 3.14159265358979323846, r = 0.05;
+  const int n = 5000;
+  std::vector<Plane> walls{Plane{{0, 0, 1}, 0.0}};
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * kPi * k / n;
+    walls.push_back(Plane{{-std::cos(a), -std::sin(a), 0}, -r});
+  }
+  std::mt19937_64 rng(9);
+  std::shuffle(walls.begin(), walls.end(), rng);
+  for (double c : {0.0, 0.004}) {
+    const auto poly = convex_section(walls, 0.03, c);
+    ASSERT_EQ(poly.size(), static_cast<size_t>(n));
+    const double rc = r - c, area = n * rc * rc * std::tan(kPi / n);
+    EXPECT_NEAR(polygon_area(poly), area, 1e-14 * area);
+    EXPECT_GT(signed_area(poly), 0.0);
+    for (size_t k = 0; k < poly.size(); ++k) {
+      const Vector2d& a = poly[k];
+      const Vector2d& b = poly[(k + 1) % poly.size()];
+      const Vector2d& d = poly[(k + 2) % poly.size()];
+      EXPECT_GT((b - a).x() * (d - b).y() - (b - a).y() * (d - b).x(), 0.0) << k;  // a left turn
     }
   }
 }
