@@ -69,6 +69,7 @@ QhullRun run_qhull(std::vector<coordT> coordinates, const char* options) {
   char* messages = nullptr;
   size_t messages_size = 0;
   FILE* errors = open_memstream(&messages, &messages_size);
+  if (!errors) throw std::runtime_error("convex hull: cannot open a stream for qhull's messages");
   qhT state;
   qhT* qh = &state;
   qh_zero(qh, errors);
@@ -100,11 +101,12 @@ QhullRun run_qhull(std::vector<coordT> coordinates, const char* options) {
 // quickhull, O(n log n) expected. Only their corners are used, never qhull's planes, so any
 // triangulation of the hull will do, and the first of these that qhull completes is taken:
 //  - 'Q0', the points as they are and no merging: triangles; fails on points coplanar only
-//    to round-off (any face not aligned with the axes);
+//    to round-off (as on faces not aligned with the axes);
 //  - 'QJ', the points joggled: triangles, taken only if qhull moved no point farther than
 //    tol (it joggles by ~1e-11 of their size, ten times more after each failure);
 //  - qhull's default, merging coplanar facets itself: robust, but each merge into a large
-//    face costs that face's size (a rotated 10 000-gon prism takes 17 s).
+//    face costs that face's size (a 10 000-sided cylinder took 17 s, a rotated 5 000-sided
+//    one 1.7 s).
 // Deterministic: no option is random, and qhull seeds its joggle with a fixed default.
 std::vector<std::vector<int>> qhull_facets(const std::vector<Vector3d>& points, double tol) {
   std::vector<coordT> coordinates;

@@ -41,8 +41,16 @@ int PointTree::build(int begin, int end) {
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
   eigen.computeDirect(covariance);
-  Eigen::Matrix3d axes = eigen.eigenvectors().rowwise().reverse().transpose();
-  if (!axes.allFinite()) axes.setIdentity();
+  // The bounds below hold for any orthonormal axes, so make these orthonormal to round-off
+  // (the direct solver's eigenvectors may be less so when eigenvalues nearly coincide).
+  Vector3d first = eigen.eigenvectors().col(2).normalized();
+  if (!first.allFinite()) first = Vector3d::UnitX();
+  const Vector3d rest = eigen.eigenvectors().col(1) - first.dot(eigen.eigenvectors().col(1)) * first;
+  const Vector3d second = rest.norm() > 0.5 ? Vector3d(rest.normalized()) : first.unitOrthogonal();
+  Eigen::Matrix3d axes;
+  axes.row(0) = first.transpose();
+  axes.row(1) = second.transpose();
+  axes.row(2) = first.cross(second).transpose();
   Vector3d lo = axes * points_[order_[begin]], hi = lo;
   for (int k = begin; k < end; ++k) {
     const Vector3d q = axes * points_[order_[k]];
