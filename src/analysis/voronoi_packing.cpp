@@ -87,15 +87,33 @@ std::vector<double> voronoi_local_packing_fraction(const Snapshot& packing,
 
   // Cutting planes. Voro++'s wall_plane(n, a) keeps x . n < a with n outward; a Plane keeps
   // n_in . p >= offset, i.e. (-n_in) . x <= -(offset - n_in . origin) / unit when scaled.
-  // The container holds pointers to the walls: reserve so they do not move.
-  std::vector<voro::wall_plane> walls;
-  walls.reserve(container.wall_planes().size() + 1);
+  struct Cut {
+    Vector3d outward;
+    double a;
+  };
+  std::vector<Cut> cuts;
   if (container.is_convex())
     for (const Plane& w : container.wall_planes())
-      walls.emplace_back(-w.normal.x(), -w.normal.y(), -w.normal.z(),
-                         -(w.offset_m - w.normal.dot(origin)) / unit_m);
-  walls.emplace_back(0.0, 0.0, 1.0, (top_m - origin.z()) / unit_m);
+      cuts.push_back({-w.normal, -(w.offset_m - w.normal.dot(origin)) / unit_m});
+  cuts.push_back({Vector3d(0, 0, 1), (top_m - origin.z()) / unit_m});
+  // Voro++ takes at most voro::max_wall_size walls (2 048, a constant of the installed
+  // library) and ends the program past it. Up to it the cuts are Voro++'s own walls; past it
+  // (a cylinder of more than 2 046 sides) each computed cell is cut here instead, with the
+  // plane Voro++'s wall_plane would cut it by: the same cells, cut in another order, so
+  // equal to round-off rather than bit for bit.
+  const bool voro_walls = cuts.size() <= static_cast<size_t>(voro::max_wall_size);
+  // The container holds pointers to the walls: reserve so they do not move.
+  std::vector<voro::wall_plane> walls;
+  walls.reserve(cuts.size());
+  if (voro_walls)
+    for (const Cut& c : cuts) walls.emplace_back(c.outward.x(), c.outward.y(), c.outward.z(), c.a);
   for (voro::wall_plane& w : walls) cells.add_wall(w);
+  // Cuts a computed cell of a particle at q (scaled) by every plane; false when none is left.
+  auto cut_here = [&](voro::voronoicell& cell, const Vector3d& q) {
+    for (const Cut& c : cuts)
+      if (!cell.plane(c.outward.x(), c.outward.y(), c.outward.z(), 2 * (c.a - c.outward.dot(q)))) return false;
+    return true;
+  };
 
   // Particles go in by snapshot index, which Voro++ hands back as the cell id.
   for (int i = 0; i < n; ++i) {
@@ -109,6 +127,7 @@ std::vector<double> voronoi_local_packing_fraction(const Snapshot& packing,
   if (loop.start()) do {
       if (!cells.compute_cell(cell, loop)) continue;
       const int i = loop.pid();
+      if (!voro_walls && !cut_here(cell, scaled(particles[i].position_m))) continue;
       const double cell_m3 = cell.volume() * unit3;
       if (cell_m3 > 0) fraction[i] = volume_m3(particles[i]) / cell_m3;
     } while (loop.inc());

@@ -6,7 +6,8 @@
 //   spheres, the paper's case.
 // - Cells are cut by every wall plane of a convex container (extended past the rim) and by a
 //   horizontal plane at the highest particle top (max z_i + r_i; for a cube, its highest
-//   corner), which closes the open top. Mesh containers have no planes: their cells are cut by
+//   corner), which closes the open top. Past Voro++'s limit of 2 048 walls the cuts are made
+//   after Voro++ computes each cell (the same cells to round-off). Mesh containers have no planes: their cells are cut by
 //   the bounding box of the container and the particles, 1e-9 d wider on every side, and by
 //   the same top plane (documented limitation: curved or concave walls are not followed).
 // - Particle volume: 4/3 pi r^3 for a sphere; for a cube (half_extents > 0) the outer box,

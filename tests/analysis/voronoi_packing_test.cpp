@@ -136,6 +136,33 @@ TEST(VoronoiPacking, CellsTileTheCutBox) {
   for (size_t i = 0; i < f.size(); ++i) EXPECT_NEAR(fm[i], f[i], 1e-6 * f[i]);
 }
 
+TEST(VoronoiPacking, CellsTileACylinderOfMoreWallsThanVoroppTakes) {
+  // 3 000 sides, the floor and the top plane: more than Voro++'s 2 048 walls, so the cells
+  // are cut by the walls after Voro++ computes them. They still fill the prism below the top
+  // plane, area n r^2 tan(pi/n) (1e-10 relative, as for the box), and every sphere has a cell.
+  const double r = 0.02, kPi = 3.14159265358979323846;
+  ContainerSpec spec;
+  spec.kind = ContainerKind::Cylinder;
+  spec.radius_m = r;
+  spec.height_m = 0.04;
+  spec.sides = 3000;
+  const Container c = build_container(spec, "");
+  ASSERT_GT(c.wall_planes().size() + 1, 2048u);
+  std::vector<Vector3d> centres;
+  for (const Vector3d& q : test::random_sequential_addition(kD, 2 * r, 0.3, 100'000, 5)) {
+    const Vector3d p = q - Vector3d(r, r, 0) + Vector3d(0, 0, kD / 2);
+    if (p.head<2>().norm() < r - kD / 2 && p.z() < 2 * r - kD / 2) centres.push_back(p);
+  }
+  ASSERT_GT(centres.size(), 50u);
+  const Snapshot s = spheres(centres);
+  double z_top = 0;
+  for (const Vector3d& p : centres) z_top = std::max(z_top, p.z() + kD / 2);
+  const double expected = spec.sides * r * r * std::tan(kPi / spec.sides) * z_top;
+  const std::vector<double> f = voronoi_local_packing_fraction(s, c);
+  for (double v : f) ASSERT_FALSE(std::isnan(v));
+  EXPECT_NEAR(cell_volume_sum(s, f), expected, 1e-10 * expected);
+}
+
 TEST(VoronoiPacking, ResultsFollowSnapshotOrderNotIds) {
   const Vector3d origin(-0.01, -0.01, kD);
   const auto centres = test::with_noise(test::fcc_block(kD, 3, origin), 0.05 * kD, 2);
