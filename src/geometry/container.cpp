@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>  // cross products
+
 #include "geometry/convex_hull.h"
 #include "geometry/geometry_error.h"
 #include "geometry/mesh_queries.h"
@@ -156,6 +158,33 @@ double Container::volume_below_m3(double z_m) const {
     const double a1 = polygon_area(convex_section(planes_, mid - g * w, 0.0));
     const double a2 = polygon_area(convex_section(planes_, mid + g * w, 0.0));
     volume += 0.5 * w * (a1 + a2);
+  }
+  return volume;
+}
+
+double Container::volume_m3() const {
+  if (!is_convex()) return volume_below_m3(rim_height_m());
+  Vector3d centre = Vector3d::Zero();
+  for (const Vector3d& v : vertices_) centre += v;
+  centre /= double(vertices_.size());
+  double volume = 0;
+  for (const HullFace& f : convex_hull_faces(vertices_)) {
+    // The face's corners in order around their centroid, then its area as a fan.
+    Vector3d c = Vector3d::Zero();
+    for (int i : f.vertices) c += vertices_[size_t(i)];
+    c /= double(f.vertices.size());
+    const Vector3d u = (vertices_[size_t(f.vertices[0])] - c).normalized(), w = f.outward_normal.cross(u);
+    std::vector<std::pair<double, Vector3d>> ring;
+    for (int i : f.vertices) {
+      const Vector3d d = vertices_[size_t(i)] - c;
+      ring.emplace_back(std::atan2(d.dot(w), d.dot(u)), vertices_[size_t(i)]);
+    }
+    std::sort(ring.begin(), ring.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    double area = 0;
+    for (size_t k = 0; k < ring.size(); ++k) {
+      area += 0.5 * (ring[k].second - c).cross(ring[(k + 1) % ring.size()].second - c).dot(f.outward_normal);
+    }
+    volume += area * (f.offset_m - f.outward_normal.dot(centre)) / 3;
   }
   return volume;
 }

@@ -59,6 +59,10 @@ class Container {
   // both kinds: convex by Gauss quadrature of the piecewise-quadratic section area, mesh by
   // clipping the closed mesh at z.
   double volume_below_m3(double z_m) const;
+  // The whole cavity (m^3), in O(n log n) for convex containers (a pyramid from the corners'
+  // centroid on each hull face), where volume_below_m3 costs a section per vertex height.
+  // Equal to volume_below_m3(rim) up to round-off.
+  double volume_m3() const;
 
  private:
   std::string kind_;

@@ -50,11 +50,11 @@ constexpr double kDensestSphereFraction = 0.74048048969306104;
 // More particles than fit below the rim, at the densest packing there is, is no experiment.
 void check_capacity(const ScenarioSpec& s, const Container& c, Diagnostics& diag) {
   const double fraction = s.particles.shape == ParticleShape::Sphere ? kDensestSphereFraction : 1.0;
-  const double most = fraction * c.volume_below_m3(c.rim_height_m()) / particle_volume_m3(s.particles);
+  const double most = fraction * c.volume_m3() / particle_volume_m3(s.particles);
   if (double(s.particles.count) > most) {
     diag.error(location_of(s, "particles.count"), "particles.count",
                "must be <= " + fmt(std::floor(most)) + ", the particles that fit below the rim at the densest packing (" +
-                   fmt(fraction) + " of the container's " + fmt(c.volume_below_m3(c.rim_height_m())) + " m^3) (got " +
+                   fmt(fraction) + " of the container's " + fmt(c.volume_m3()) + " m^3) (got " +
                    std::to_string(s.particles.count) + ")");
   }
 }

@@ -69,6 +69,21 @@ TEST(Container, HspVolumeBelowIsHCubedOverThree) {
   EXPECT_EQ(c.volume_below_m3(-1.0), 0.0);
 }
 
+TEST(Container, TheWholeVolumeIsTheQuadratureAtTheRim) {
+  // volume_m3 (a pyramid per hull face) against the exact quadrature: round-off only.
+  const Container hsp = hsp_container(0.15);
+  const double rim = hsp.rim_height_m();
+  EXPECT_NEAR(hsp.volume_m3(), rim * rim * rim / 3, 1e-12 * rim * rim * rim);
+  const Container box = Container::convex("box", box_vertices(0.1, 0.2, 0.3));
+  EXPECT_NEAR(box.volume_m3(), 0.1 * 0.2 * 0.3, 1e-15);
+  std::vector<Vector3d> prism;  // a 64-sided prism, as a cylinder is built
+  for (int k = 0; k < 64; ++k) {
+    for (double z : {0.0, 0.1}) prism.emplace_back(0.05 * std::cos(k * 2 * M_PI / 64), 0.05 * std::sin(k * 2 * M_PI / 64), z);
+  }
+  const Container cylinder = Container::convex("cylinder", prism);
+  EXPECT_NEAR(cylinder.volume_m3(), cylinder.volume_below_m3(1.0), 1e-12 * cylinder.volume_m3());
+}
+
 TEST(Container, BoxVolumeFeedAreaAndWallDistance) {
   const double sx = 0.1, sy = 0.06, h = 0.08;
   const Container c = Container::convex("box", box_vertices(sx, sy, h));
