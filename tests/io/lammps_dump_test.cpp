@@ -110,6 +110,16 @@ TEST(LammpsDump, ATimestepThatIsNoIntegerIsRefused) {
   }
 }
 
+TEST(LammpsDump, AFrameOfNoAtomsKeepsItsColumns) {
+  // Found by fuzzing: the Python module's read_dump looked the columns up by name and threw.
+  std::istringstream in("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+                        "ITEM: ATOMS id x y z mark\n");
+  const DumpFrame f = read_lammps_dump(in, "t.dump").at(0);
+  EXPECT_EQ(f.extra_order, std::vector<std::string>{"mark"});
+  ASSERT_EQ(f.extra.count("mark"), 1u);
+  EXPECT_TRUE(f.extra.at("mark").empty());
+}
+
 TEST(LammpsDump, ADuplicateIdIsRefused) {
   std::istringstream in(
       "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
