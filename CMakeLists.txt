@@ -32,6 +32,27 @@ find_library(VORO_LIBRARY voro++ REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Sanitizer builds (CMakePresets.json: `asan`, `fuzz`; docs/reliability.md). Every target is
+# instrumented; executables get the suppressions and options of tests/sanitizers/ compiled in,
+# so tests, the programs they start and the fuzzers find them without any environment.
+set(PACKSIM_SANITIZE "" CACHE STRING
+    "Sanitizers to build with, as -fsanitize takes them (e.g. address,undefined,float-cast-overflow)")
+option(PACKSIM_FUZZ "Build the libFuzzer targets (tests/fuzz/; needs clang)" OFF)
+if(PACKSIM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "PACKSIM_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ...")
+endif()
+if(PACKSIM_SANITIZE OR PACKSIM_FUZZ)
+  set(sanitizers ${PACKSIM_SANITIZE})
+  if(PACKSIM_FUZZ)
+    # Coverage for libFuzzer in every library; -fsanitize=fuzzer (its main) only in the targets.
+    set(sanitizers "fuzzer-no-link,${sanitizers}")
+    string(REGEX REPLACE ",$" "" sanitizers "${sanitizers}")
+  endif()
+  # -fno-sanitize-recover: undefined behaviour stops the program, so a test or fuzzer fails on it.
+  add_compile_options(-fsanitize=${sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${sanitizers})
+endif()
+
 # packsim_core: everything that does not touch Bullet, compiled once.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
   src/scenario/*.cpp src/geometry/*.cpp src/io/*.cpp src/feeders/*.cpp src/run/*.cpp src/analysis/*.cpp)
@@ -42,6 +63,13 @@ target_link_libraries(packsim_core PUBLIC Eigen3::Eigen assimp::assimp tomlplusp
                                           nlohmann_json::nlohmann_json Threads::Threads nanoflann::nanoflann
                                           ${VORO_LIBRARY})
 target_include_directories(packsim_core PRIVATE ${VORO_INCLUDE_DIR})
+if(PACKSIM_SANITIZE OR PACKSIM_FUZZ)
+  # Compiled into each executable that links packsim_core (not into the libraries), with the
+  # suppression files' folder written in.
+  configure_file(tests/sanitizers/sanitizer_defaults.cpp.in sanitizer_defaults.cpp @ONLY)
+  target_sources(packsim_core INTERFACE
+    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${CMAKE_BINARY_DIR}/sanitizer_defaults.cpp>)
+endif()
 
 # packsim_sim_<precision>: the only Bullet user (src/sim), compiled once per Bullet precision.
 # Float and double Bullet export the same symbols, so they cannot share one binary: the
@@ -82,4 +110,8 @@ option(PACKSIM_TESTS "Build the test suite" ON)
 if(PACKSIM_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(PACKSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
