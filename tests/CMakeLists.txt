@@ -28,6 +28,18 @@ foreach(module scenario geometry sim io analysis run cli render stability)
   packsim_test_binary(${module})
 endforeach()
 
+# The fuzz targets (tests/fuzz/) run once on each file of their seed corpus, which holds every
+# input a fuzzer found trouble with, so the ordinary build keeps them fixed. From the
+# repository root, as the fuzzers run in CI: a scenario may name a mesh in assets/.
+foreach(target scenario dump mesh)
+  add_executable(fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(fuzz_replay_${target} PRIVATE packsim_core)
+  add_test(NAME fuzz_corpus.${target}
+           COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(fuzz_corpus.${target} PROPERTIES LABELS fuzz TIMEOUT 300)
+endforeach()
+
 # The Python module's tests (tests/python/, pytest from Debian's python3-pytest): one ctest
 # per file, run by the interpreter the module was built for, with build/python on its path.
 if(PACKSIM_PYTHON)

@@ -1,0 +1,53 @@
+// Fuzz target: a container mesh file, loaded and made a container as prepare_run does.
+// Input: the first byte picks the format (its value mod 3: .stl, .obj, .ply, which is how the
+// loader's assimp chooses its reader), the rest is the file.
+// Expected outcomes: a container, or packsim::GeometryError (the CLI reports it against
+// container.file). Findings: any other exception, a crash, a hang, a sanitizer report.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "fuzz_support.h"
+#include "geometry/container.h"
+#include "geometry/geometry_error.h"
+#include "geometry/mesh_loader.h"
+
+namespace {
+
+// One file per process, rewritten per input, removed at exit.
+struct TempFile {
+  std::string stem = (std::filesystem::temp_directory_path() / ("packsim-fuzz-mesh-" + std::to_string(getpid()))).string();
+  std::string path;
+  ~TempFile() {
+    for (const char* ext : {".stl", ".obj", ".ply"}) std::filesystem::remove(stem + ext);
+  }
+};
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace packsim;
+  if (size == 0) return 0;
+  static TempFile file;
+  static const char* const kExtensions[] = {".stl", ".obj", ".ply"};
+  file.path = file.stem + kExtensions[data[0] % 3];
+  {
+    std::ofstream out(file.path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+    if (!out) fuzz::finding("cannot write " + file.path);
+  }
+  try {
+    const Container c = Container::from_mesh("mesh", load_closed_mesh(file.path, 1.0));
+    // What prepare_run asks of a container (check_feed_fits, check_capacity).
+    const double rim_m = c.rim_height_m();
+    const double mid_m = 0.5 * (c.bounds_m().lo.z() + rim_m);
+    (void)c.volume_below_m3(rim_m);
+    (void)c.feed_area_m2(mid_m, 0.0);
+    (void)c.wall_distance_m(0.5 * (c.bounds_m().lo + c.bounds_m().hi));
+  } catch (const GeometryError&) {
+    return 0;
+  }
+  return 0;
+}
