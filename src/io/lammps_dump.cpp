@@ -209,6 +209,7 @@ std::vector<DumpFrame> read_lammps_dump(std::istream& in, const std::string& nam
       if (!standard) {
         extra_columns.push_back(int(i));
         frame.extra_order.push_back(columns[i]);
+        frame.extra[columns[i]];  // a frame of 0 atoms still has the column, empty
       }
     }
     const int ci[13] = {column_index("id"),    column_index("type"),   column_index("x"),

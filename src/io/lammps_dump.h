@@ -27,7 +27,7 @@ void write_lammps_frame(std::ostream& out, const Snapshot& snapshot,
 // (missing columns, NaN, bad counts). Columns other than the standard ones go to `extra`.
 struct DumpFrame {
   Snapshot snapshot;
-  std::map<std::string, std::vector<double>> extra;
+  std::map<std::string, std::vector<double>> extra;  // one entry per name in extra_order
   std::vector<std::string> extra_order;  // the extra columns' names in the file's order
 };
 

@@ -117,5 +117,18 @@ TEST(LammpsDump, ADuplicateIdIsRefused) {
   EXPECT_THROW(read_lammps_dump(in, "t.dump"), std::runtime_error);
 }
 
+// Found by fuzz_dump: a frame of 0 atoms listed its extra column in extra_order but had no
+// entry for it in extra, so frame.extra.at(name) (the Python module's read_dump) threw.
+TEST(LammpsDump, AnEmptyFrameHasEveryExtraColumnItNames) {
+  std::istringstream in(
+      "ITEM: TIMESTEP\r\n0\r\nITEM: NUMBER OF ATOMS\r\n0\r\nITEM: BOX BOUNDS ff ff ff\r\n0 0\r\n0 0\r\n"
+      "0 0\r\nITEM: ATOMS id txpe x y z\r\n");
+  const std::vector<DumpFrame> frames = read_lammps_dump(in, "t.dump");
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].extra_order, std::vector<std::string>{"txpe"});
+  ASSERT_EQ(frames[0].extra.count("txpe"), 1u);
+  EXPECT_TRUE(frames[0].extra.at("txpe").empty());
+}
+
 }  // namespace
 }  // namespace packsim
