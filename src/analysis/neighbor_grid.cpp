@@ -28,6 +28,10 @@ constexpr int kBlockHalfWidth = 2;
 constexpr int kChunk = 32;
 // A failed search is repeated with the radius grown by this factor.
 constexpr double kRadiusGrowth = 1.5;
+// No cell edge or first radius is shorter: squared distances underflow below ~1e-154 m anyway.
+// Without it, points within ~1e-100 m of each other made the density estimate's cube of a
+// length underflow to 0, and a cell or radius of 0 never grows (found by fuzz_dump: a hang).
+constexpr double kMinLengthM = 1e-150;
 
 struct Dims {
   int n[3];
@@ -102,6 +106,7 @@ NeighborGrid::NeighborGrid(const std::vector<Vector3d>& points_m, int typical_k)
 
   // Smallest cell edge the memory cap allows, for this bounding box.
   auto capped = [&](double cell) {
+    if (!(cell >= kMinLengthM)) cell = kMinLengthM;
     while (dims_for(extent, cell).cells > max_cells) cell *= 1.25;
     return cell;
   };
@@ -126,8 +131,8 @@ NeighborGrid::NeighborGrid(const std::vector<Vector3d>& points_m, int typical_k)
       occupied[c] = 1;
     }
     const double density = count / (static_cast<double>(occupied_cells) * cell * cell * cell);
-    const double guess =
-        kGuessMargin * std::cbrt(3.0 * std::max(1, typical_k) / (4 * M_PI * density));
+    const double guess = std::max(
+        kMinLengthM, kGuessMargin * std::cbrt(3.0 * std::max(1, typical_k) / (4 * M_PI * density)));
     guess_dist2_m2_ = guess * guess;
     cell = capped(guess / kBlockHalfWidth * (1 + 1e-6));
   }

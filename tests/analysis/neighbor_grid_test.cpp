@@ -85,6 +85,17 @@ TEST(NeighborGrid, FlatSetsAndCoincidentPointsMatchBruteForce) {
   expect_exact(std::vector<Vector3d>(30, Vector3d(1, 2, 3)), 14, "all at one point");
 }
 
+// Found by fuzz_dump: points within 1e-300 m (or 1e-160 m) of each other made a cell edge or the
+// first radius underflow to 0, and the search never ended. Their squared distances underflow to
+// 0 as well, so ties by index decide, as in brute force.
+TEST(NeighborGrid, SetsOfAlmostNoExtentMatchBruteForce) {
+  for (double spacing_m : {1e-300, 1e-160, 1e-100}) {
+    std::vector<Vector3d> points;
+    for (int i = 1; i < 50; ++i) points.emplace_back(i * spacing_m, (i % 3) * spacing_m, 0.01);
+    expect_exact(points, 14, "almost no extent");
+  }
+}
+
 TEST(NeighborGrid, PerfectLatticeTiesAreBrokenByIndex) {
   // FCC: shells of 12, 6, 24 equal distances, so k = 14 cuts through a tie every time.
   expect_exact(test::fcc_block(0.005, 5), 14, "fcc");
