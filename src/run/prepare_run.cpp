@@ -36,10 +36,7 @@ void resolve_defaults(ScenarioSpec& s, const Container& c) {
   // A frozen body cannot ride a moving wall: a vibrated scene does not freeze. (Its bodies
   // sleep only once the shaking is over: run/run_driver.cpp.)
   if (s.vibration.amplitude_m) s.solver.freeze = false;
-  if (!s.stop.time_s) {
-    const int batches = (s.particles.count + s.feed.batch - 1) / s.feed.batch;
-    s.stop.time_s = (batches - 1) * s.feed.interval_s + 30.0;
-  }
+  s.stop.time_s = stop_time_s(s);
 }
 
 // Densest packings: spheres at pi / sqrt(18) (Kepler's bound, proved by Hales 2005); cubes

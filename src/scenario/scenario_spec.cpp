@@ -1,5 +1,7 @@
 #include "scenario/scenario_spec.h"
 
+#include <algorithm>
+
 namespace packsim {
 
 double particle_size_m(const ParticlesSpec& p) {
@@ -20,6 +22,13 @@ double restitution_threshold_m_per_s(const ScenarioSpec& s) {
   return s.solver.restitution_threshold_m_per_s.value_or(kDefaultRestitutionThresholdSizesPerS * particle_size_m(s.particles));
 }
 
+double stop_time_s(const ScenarioSpec& s) {
+  if (s.stop.time_s) return *s.stop.time_s;
+  // count and batch are 1 ... 10^8 once validated; in 64 bits, so no spec overflows here.
+  const long long batch = std::max(1, s.feed.batch);
+  const long long batches = (static_cast<long long>(s.particles.count) + batch - 1) / batch;
+  return static_cast<double>(batches - 1) * s.feed.interval_s + kDefaultStopAfterFeedS;
+}
 double rest_speed_m_per_s(const ScenarioSpec& s) {
   return s.stop.rest_speed_m_per_s.value_or(default_rest_speed_m_per_s(s.particles));
 }

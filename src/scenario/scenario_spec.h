@@ -184,6 +184,8 @@ double freeze_distance_m(const ScenarioSpec& s);       // default: 3 particle si
 double thaw_distance_m(const ScenarioSpec& s);         // default: kDefaultThawDistanceSizes
 double freeze_margin_m(const ScenarioSpec& s);         // default: kDefaultFreezeMarginSizes
 double restitution_threshold_m_per_s(const ScenarioSpec& s);  // default: kDefaultRestitutionThresholdSizesPerS
+// Not size-dependent: stop.time, else 30 s after the last batch is released.
+double stop_time_s(const ScenarioSpec& s);  // default: (batches - 1) x feed.interval + kDefaultStopAfterFeedS
 
 // The defaults themselves, for the writer and the docs.
 double default_sleep_linear_m_per_s(const ParticlesSpec& p);
@@ -196,6 +198,7 @@ inline constexpr double kDefaultRestitutionThresholdSizesPerS = 0.2;
 inline constexpr double kDefaultFreezeDistanceSizes = 3.0;
 inline constexpr double kDefaultThawDistanceSizes = 1.2;
 inline constexpr double kDefaultFreezeMarginSizes = 0.02;
+inline constexpr double kDefaultStopAfterFeedS = 30.0;
 
 const char* to_string(ContainerKind k);
 const char* to_string(ParticleShape s);

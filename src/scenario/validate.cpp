@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <set>
 
@@ -242,6 +243,9 @@ constexpr double kMaxFeedSpeedMPerS = 100;
 constexpr double kMaxFeedSpinRadPerS = 1e4;
 constexpr int kMaxIterations = 10000;             // the accuracy study finds no gain past 50
 constexpr int kMaxSubsteps = 1000;
+// Steps of one run: at the fastest step measured (20 us, run/cost_estimate.cpp) 10^12 take
+// 230 days of a core; the count stays far from int64's 9.2e18, which the step counters use.
+constexpr double kMaxSteps = 1e12;
 // Counts are held in int: far below 2^31, so that batch arithmetic cannot overflow; 10^8
 // particles would also take some 100 GiB.
 constexpr int kMaxParticleCount = 100000000;
@@ -296,6 +300,25 @@ void check(Checker& c, const ScenarioSpec& s) {
                  approx(own_fall_s) + " s a particle takes to fall its own size (" + shortest_number(size_m) +
                  " m at " + shortest_number(g) + " m/s^2), or the steps do not resolve the motion",
              dt);
+    }
+  }
+  // The run's length, stop.time as prepare_run resolves it (30 s after the last batch when
+  // unset), in steps. Unset, a huge feed.interval is what is wrong.
+  const bool counts_ok = s.particles.count >= 1 && s.feed.batch >= 1 && s.particles.count <= kMaxParticleCount &&
+                         s.feed.batch <= kMaxParticleCount;
+  const bool end_ok = s.stop.time_s ? std::isfinite(*s.stop.time_s) && *s.stop.time_s > 0
+                                    : counts_ok && std::isfinite(s.feed.interval_s) && s.feed.interval_s > 0;
+  if (end_ok && !(stop_time_s(s) / dt <= kMaxSteps)) {
+    // To three figures, as a user writes it ("1e9", not "1e+09").
+    const double most_s = std::strtod(approx(kMaxSteps * dt).c_str(), nullptr);
+    const std::string most = "must be <= " + shortest_number(most_s) + " s, " + shortest_number(kMaxSteps) +
+                             " steps of solver.timestep = " + shortest_number(dt) + " s";
+    if (s.stop.time_s) {
+      c.fail("stop.time", most, *s.stop.time_s);
+    } else {
+      c.fail_at("stop.time", "feed.interval",
+                most + " (got " + shortest_number(stop_time_s(s)) +
+                    " s, what it resolves to when unset: 30 s after the last batch, fed every feed.interval)");
     }
   }
   if (std::isfinite(s.feed.interval_s) && s.feed.interval_s > 0 && dt > s.feed.interval_s) {

@@ -1,13 +1,14 @@
 // Fuzz target: a scenario with --set overrides, read and prepared as `packsim run` does.
 // Input: TOML text, optionally followed by a line "%%" and up to 4 lines KEY=VALUE, each
 // given to parse_override as one --set argument.
-// Expected outcomes: a PreparedRun, or packsim::InputError (bad input) whose message renders.
+// Expected outcomes: a PreparedRun and its cost estimate, or packsim::InputError (bad input) whose message renders.
 // Findings: any other exception, a crash, a hang, a sanitizer report, and a prepared run whose
 // resolved scenario (scenario.resolved.toml) does not read back to the same resolved scenario.
 #include <string>
 #include <vector>
 
 #include "fuzz_support.h"
+#include "run/cost_estimate.h"
 #include "run/prepare_run.h"
 #include "scenario/scenario_reader.h"
 #include "scenario/scenario_writer.h"
@@ -59,7 +60,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     ScenarioSpec spec = read_scenario_text(text, "fuzz.toml", overrides);
     if (hull_too_slow(spec.container)) return 0;
-    resolved = write_resolved_toml(prepare_run(std::move(spec)).spec);
+    const PreparedRun run = prepare_run(std::move(spec));
+    (void)estimate_cost(run);  // what `packsim run` prints before it starts
+    resolved = write_resolved_toml(run.spec);
   } catch (const InputError& e) {
     if (e.diagnostics.empty()) fuzz::finding("InputError without a diagnostic");
     (void)e.diagnostics.render();

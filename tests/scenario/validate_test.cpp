@@ -217,6 +217,13 @@ const test::BadInput kValidateBadInputs[] = {
      "output.timeseries_interval must be >= solver.timestep = 0.001 s: the state changes once a step (got 0.0001)"},
     {"RenderIntervalBelowTheStep", "[render]\ninterval = 0.0001\n", 2, 12, "render.interval",
      "render.interval must be >= solver.timestep = 0.001 s: the state changes once a step (got 0.0001)"},
+    // Found by fuzz_scenario: unset, stop.time resolved to inf, which the resolved scenario could
+    // not hold; set to 1e30 s, the step count overflowed int64 (packsim run's cost estimate).
+    {"RunOfTooManySteps", "[stop]\ntime = 1e30\n", 2, 8, "stop.time",
+     "stop.time must be <= 1e9 s, 1e12 steps of solver.timestep = 0.001 s (got 1e30)"},
+    {"FeedIntervalMakingTheRunEndless", "[particles]\ncount = 3\n[feed]\ninterval = 1e308\n", 4, 12, "stop.time",
+     "stop.time must be <= 1e9 s, 1e12 steps of solver.timestep = 0.001 s (got inf s, what it resolves to when "
+     "unset: 30 s after the last batch, fed every feed.interval)"},
     {"AbsurdGravity", "gravity = 1e308\n", 1, 11, "gravity", "gravity must be <= 10000 m/s^2 (1000 g) (got 1e308)"},
     {"AbsurdDensity", "[materials.glass]\ndensity = 1e308\n", 2, 11, "materials.glass.density",
      "materials.glass.density must be in [1, 1e5] kg/m^3 (got 1e308)"},
