@@ -1,6 +1,7 @@
 #include "analysis/voronoi_packing.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -40,6 +41,37 @@ double size_m(const ParticleRecord& p) {
 
 }  // namespace
 
+std::array<int, 3> voronoi_blocks(const Eigen::Vector3d& extent, int particles) {
+  // Blocks of ~5 particles: the box's volume shared out over the axes that are long enough for
+  // a block, round(extent * per_length) >= 1 of them. An axis too short for one gets one and
+  // leaves the whole share to the others; else a flat box (point particles on one level, whose
+  // top plane is their level) got a grid as fine as its thickness over its whole area:
+  // ~(n / 5 / thickness)^(2/3) blocks, 2 x 10^7 and gigabytes for 1 000 points (found by
+  // fuzz_dump).
+  std::array<int, 3> blocks{1, 1, 1};
+  bool one[3] = {false, false, false};
+  const double wanted = particles / kParticlesPerBlock;
+  for (int pass = 0; pass < 3; ++pass) {
+    double volume = 1;
+    int axes = 0;
+    for (int a = 0; a < 3; ++a)
+      if (!one[a]) volume *= extent[a], ++axes;
+    if (axes == 0 || !(volume > 0) || !std::isfinite(volume)) break;
+    const double per_length = std::pow(wanted / volume, 1.0 / axes);
+    bool dropped = false;
+    for (int a = 0; a < 3; ++a) {
+      if (one[a]) continue;
+      const double count = std::round(extent[a] * per_length);
+      if (!(count >= 1)) one[a] = dropped = true;
+      blocks[a] = static_cast<int>(std::clamp(count, 1.0, 1e4));
+    }
+    if (!dropped) break;
+    for (int a = 0; a < 3; ++a)
+      if (!one[a]) blocks[a] = 1;
+  }
+  return blocks;
+}
+
 std::vector<double> voronoi_local_packing_fraction(const Snapshot& packing,
                                                    const Container& container) {
   const std::vector<ParticleRecord>& particles = packing.particles;
@@ -75,15 +107,10 @@ std::vector<double> voronoi_local_packing_fraction(const Snapshot& packing,
   const Vector3d box_lo = scaled(lo) - Vector3d::Constant(kBoxPadding);
   const Vector3d box_hi = scaled(hi) + Vector3d::Constant(kBoxPadding);
 
-  // Blocks: ~5 particles each over the box.
   const Vector3d extent = box_hi - box_lo;
-  const double per_length = std::cbrt(n / kParticlesPerBlock / extent.prod());
-  auto blocks = [&](double length) {
-    return static_cast<int>(std::clamp(std::round(length * per_length), 1.0, 1e4));
-  };
+  const std::array<int, 3> blocks = voronoi_blocks(extent, n);
   voro::container cells(box_lo.x(), box_hi.x(), box_lo.y(), box_hi.y(), box_lo.z(), box_hi.z(),
-                        blocks(extent.x()), blocks(extent.y()), blocks(extent.z()), false, false,
-                        false, 8);
+                        blocks[0], blocks[1], blocks[2], false, false, false, 8);
 
   // Cutting planes. Voro++'s wall_plane(n, a) keeps x . n < a with n outward; a Plane keeps
   // n_in . p >= offset, i.e. (-n_in) . x <= -(offset - n_in . origin) / unit when scaled.

@@ -19,12 +19,18 @@
 // whose tolerances are absolute (1e-11).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "geometry/container.h"
 #include "io/snapshot.h"
 
 namespace packsim {
+
+// Voro++'s blocks along x, y, z for `particles` particles in a box of `extent` (any unit):
+// about 5 particles per block, 1 ... 10^4 per axis, never more in all than the particles need
+// (an axis too short for a block gets one).
+std::array<int, 3> voronoi_blocks(const Eigen::Vector3d& extent, int particles);
 
 // One value per particle, in snapshot order.
 std::vector<double> voronoi_local_packing_fraction(const Snapshot& packing,

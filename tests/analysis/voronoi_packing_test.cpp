@@ -193,5 +193,20 @@ TEST(VoronoiPacking, EmptySnapshot) {
   EXPECT_TRUE(voronoi_local_packing_fraction(Snapshot{}, box(0.1, 0.1, 0.1)).empty());
 }
 
+// Found by fuzz_dump: point particles (no radius column) on one level make a box as thin as
+// the padding, 2e-9, and the blocks were shared out as if it were a cube: 4 641 x 4 641 x 1 for
+// 1 000 particles, gigabytes. About 5 particles a block, whatever the shape.
+TEST(VoronoiPacking, BlocksHoldAboutFiveParticlesWhateverTheBoxShape) {
+  auto total = [](const std::array<int, 3>& b) { return double(b[0]) * b[1] * b[2]; };
+  EXPECT_EQ(voronoi_blocks({1, 1, 1}, 5000), (std::array<int, 3>{10, 10, 10}));
+  const std::array<int, 3> flat = voronoi_blocks({1, 1, 2e-9}, 1000);
+  EXPECT_EQ(flat[2], 1);
+  EXPECT_NEAR(total(flat), 200, 30);  // round-off of 14.1 blocks a side
+  const std::array<int, 3> thread = voronoi_blocks({2e-9, 3e-9, 1}, 1000);
+  EXPECT_EQ(thread, (std::array<int, 3>{1, 1, 200}));
+  EXPECT_EQ(voronoi_blocks({1, 1, 1}, 2), (std::array<int, 3>{1, 1, 1}));
+  EXPECT_EQ(voronoi_blocks({1e300, 1e300, 1e300}, 1000), (std::array<int, 3>{1, 1, 1}));  // volume overflows
+}
+
 }  // namespace
 }  // namespace packsim
