@@ -4,9 +4,11 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <unordered_map>
 #include <utility>
@@ -27,10 +29,12 @@ constexpr const char* kKey = "container.file";
 // relative), so 1e-6 merges such copies while keeping features above a millionth of the size.
 constexpr double kMergeRelativeTolerance = 1e-6;
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
+void collect(const std::string& path, const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
              std::vector<Vector3d>& points, std::vector<std::array<int, 3>>& triangles) {
   const aiMatrix4x4 transform = parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+    if (node->mMeshes[m] >= scene->mNumMeshes || !scene->mMeshes[node->mMeshes[m]])
+      throw GeometryError(kKey, "mesh '" + path + "': a node names a mesh the file does not have");
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
     const int base = static_cast<int>(points.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
@@ -46,7 +50,36 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c)
-    collect(scene, node->mChildren[c], transform, points, triangles);
+    collect(path, scene, node->mChildren[c], transform, points, triangles);
+}
+
+// Refuses faces that name a vertex past the mesh's list (assimp's PLY reader passes them on,
+// and triangulation and collect() would read past the list), and rewrites each mesh's
+// primitive types from its faces: assimp's triangulation aborts the program (an ai_assert) when
+// they promise polygons that are not there, as its PLY reader writes for a cut face list.
+void check_faces(const std::string& path, const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    aiMesh* mesh = scene.mMeshes[m];
+    if (!mesh) throw GeometryError(kKey, "mesh '" + path + "': the file's mesh " + std::to_string(m) + " is empty");
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices)
+        throw GeometryError(kKey, "mesh '" + path + "': face " + std::to_string(f + 1) + " has no vertices");
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          throw GeometryError(kKey, "mesh '" + path + "': face " + std::to_string(f + 1) + " names vertex " +
+                                        std::to_string(face.mIndices[k]) + " of a mesh with " +
+                                        std::to_string(mesh->mNumVertices) + " (numbered from 0)");
+        }
+      }
+      types |= face.mNumIndices == 1   ? aiPrimitiveType_POINT
+               : face.mNumIndices == 2 ? aiPrimitiveType_LINE
+               : face.mNumIndices == 3 ? aiPrimitiveType_TRIANGLE
+                                       : aiPrimitiveType_POLYGON;
+    }
+    mesh->mPrimitiveTypes = types;
+  }
 }
 
 // Welds points within `tol` of each other (grid hashing, cell = tol, 27 neighbour cells);
@@ -87,6 +120,24 @@ std::vector<int> weld(const std::vector<Vector3d>& points, double tol,
   return index;
 }
 
+// True unless `path` is a PLY file whose header never ends: assimp 5.2.5's PLY reader loops
+// forever on a header without its "end_header" line (found by fuzz_mesh), so such a file is
+// refused before. PLY as assimp decides: by the extension .ply, or, for an extension no reader
+// claims (.stl and .obj are claimed), by a first line "ply".
+bool ply_header_ends(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".stl" || ext == ".obj") return true;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int n = 0; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (n == 0 && ext != ".ply" && line != "ply") return true;
+    if (line == "end_header") return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 TriangleMesh load_closed_mesh(const std::string& path, double scale) {
@@ -99,19 +150,27 @@ TriangleMesh load_closed_mesh(const std::string& path, double scale) {
     throw GeometryError("container.scale", "container.scale must be a finite number > 0 (got " +
                                                std::to_string(scale) + ")");
 
+  if (!ply_header_ends(path))
+    throw GeometryError(kKey, "cannot read mesh file '" + path + "': its PLY header has no 'end_header' line");
+
   // Read. aiProcess_JoinIdenticalVertices only joins vertices whose every attribute matches,
   // which STL's per-facet normals prevent; weld() below merges by position.
+  // The faces are checked between reading and post-processing: assimp 5.2.5's readers pass on
+  // what its post-processing then trips over (found by fuzz_mesh).
   Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+  const aiScene* scene = importer.ReadFile(path, 0);
+  auto unreadable = [&] {
     const std::string why = importer.GetErrorString();
-    throw GeometryError(kKey, "cannot read mesh file '" + path + "': " +
-                                  (why.empty() ? std::string("unknown format or no mesh") : why));
-  }
+    return GeometryError(kKey, "cannot read mesh file '" + path + "': " +
+                                   (why.empty() ? std::string("unknown format or no mesh") : why));
+  };
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) throw unreadable();
+  check_faces(path, *scene);
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (!scene || !scene->mRootNode) throw unreadable();
   std::vector<Vector3d> points;
   std::vector<std::array<int, 3>> raw;
-  collect(scene, scene->mRootNode, aiMatrix4x4(), points, raw);
+  collect(path, scene, scene->mRootNode, aiMatrix4x4(), points, raw);
   if (raw.empty()) throw GeometryError(kKey, "mesh '" + path + "' has no triangles");
   for (Vector3d& p : points) {
     p *= scale;

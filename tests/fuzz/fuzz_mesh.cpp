@@ -40,11 +40,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const Container c = Container::from_mesh("mesh", load_closed_mesh(file.path, 1.0));
-    // What prepare_run asks of a container (check_feed_fits, check_capacity).
-    const double rim_m = c.rim_height_m();
-    const double mid_m = 0.5 * (c.bounds_m().lo.z() + rim_m);
-    (void)c.volume_below_m3(rim_m);
-    (void)c.feed_area_m2(mid_m, 0.0);
+    // What prepare_run asks of a container (check_capacity), but for the feed area: its
+    // 256 x 256 raster of inside tests takes 3 s a cube here (fuzz_scenario covers it).
+    (void)c.volume_below_m3(c.rim_height_m());
     (void)c.wall_distance_m(0.5 * (c.bounds_m().lo + c.bounds_m().hi));
   } catch (const GeometryError&) {
     return 0;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include <cmath>
 #include <random>
 
@@ -104,6 +107,21 @@ TEST(MeshLoader, ClosedTetrahedronLoads) {
   EXPECT_EQ(load_closed_mesh(dir.file("t.stl"), 1.0).triangles.size(), 4u);
 }
 
+// Found by fuzz_mesh: a PLY whose face list is cut short made assimp's triangulation abort the
+// program (an ai_assert on the primitive types its PLY reader had promised). The fuzzer's input,
+// its first byte (the fuzz target's choice of extension) dropped.
+TEST(MeshLoader, ACutPlyFaceListIsAnErrorNotAnAbort) {
+  std::ifstream in(std::string(PACKSIM_SOURCE_DIR) + "/tests/fuzz/corpus/mesh/regress-ply-triangulate-abort.ply.bin",
+                   std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  test::TempDir dir;
+  const std::string path = dir.file("cut.ply");
+  test::write_text(path, bytes.substr(1));
+  const GeometryError e = error_of([&] { load_closed_mesh(path, 1.0); });
+  EXPECT_EQ(e.key, "container.file");
+}
+
 struct BadMesh {
   const char* name;
   std::string file_name;
@@ -148,7 +166,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadMesh{"GarbageObj", "garbage.obj", "\x7f\x45\x4c\x46 nonsense ### 1 2 3\n",
                 "container.file", ""},
         BadMesh{"NoTriangles", "lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n",
-                "container.file", ""}),
+                "container.file", ""},
+        // Found by fuzz_mesh: assimp's PLY reader never returned on a header without its end.
+        BadMesh{"PlyHeaderWithoutEnd", "endless.ply",
+                std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x") + std::string(34, '\0') +
+                    "\nend!_header\n1\x0b\n2\n",
+                "container.file", "its PLY header has no 'end_header' line"},
+        // Found by fuzz_mesh: assimp passed the index 53 on, and the loader read past its points.
+        BadMesh{"PlyFaceNamingAVertexThatIsNot", "past.ply",
+                "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                "3 0 2 1\n3 0 1 3\n3 0 3 53\n3 1 2 3\n",
+                "container.file", "face 3 names vertex 53 of a mesh with 4 (numbered from 0)"},
+        BadMesh{"PlyByItsFirstLine", "endless.mesh", "ply\nformat ascii 1.0\nelement vertex 3\n",
+                "container.file", "its PLY header has no 'end_header' line"}),
     [](const ::testing::TestParamInfo<BadMesh>& info) { return info.param.name; });
 
 }  // namespace
