@@ -19,8 +19,8 @@ cmake --build build-asan -j"$jobs"
 
 # Every test but the stability cases (label stability: minutes of physics each, in Release)
 # and the Python tests (the module is not built: an ASan extension cannot load into Debian's
-# python3). About 5 minutes with -j2; the slowest, Interrupt.ASweepKilledHard..., takes 90 s
-# (24 s in Release).
+# python3). 3 to 5 minutes with -j2; the slowest, Interrupt.ASweepKilledHard..., takes 30 to
+# 90 s (24 s in Release).
 step "asan: fast tests"
 ctest --test-dir build-asan -LE 'stability|python' --output-on-failure -j"$jobs"
 

@@ -146,6 +146,9 @@ TriangleMesh load_closed_mesh(const std::string& path, double scale) {
   if (!fs::exists(path, ec)) throw GeometryError(kKey, "mesh file '" + path + "' does not exist");
   if (fs::is_directory(path, ec))
     throw GeometryError(kKey, "mesh file '" + path + "' is a folder, not a file");
+  // A device or a pipe (/dev/zero, /dev/stdin) would be read without end.
+  if (!fs::is_regular_file(path, ec))
+    throw GeometryError(kKey, "mesh file '" + path + "' is not a regular file");
   if (!(scale > 0) || !std::isfinite(scale))
     throw GeometryError("container.scale", "container.scale must be a finite number > 0 (got " +
                                                std::to_string(scale) + ")");

@@ -124,7 +124,7 @@ TEST(MeshLoader, ACutPlyFaceListIsAnErrorNotAnAbort) {
 
 struct BadMesh {
   const char* name;
-  std::string file_name;
+  std::string file_name;  // in a temporary folder, unless absolute
   std::string text;  // empty: do not create the file
   std::string key;
   std::string message;  // a part the error must contain
@@ -135,7 +135,7 @@ class MeshLoaderErrors : public ::testing::TestWithParam<BadMesh> {};
 TEST_P(MeshLoaderErrors, ThrowGeometryErrorNamingTheFile) {
   const BadMesh& bad = GetParam();
   test::TempDir dir;
-  const std::string path = dir.file(bad.file_name);
+  const std::string path = bad.file_name[0] == '/' ? bad.file_name : dir.file(bad.file_name);  // absolute: as it is
   if (!bad.text.empty()) test::write_text(path, bad.text);
   const GeometryError e = error_of([&] { load_closed_mesh(path, 1.0); });
   EXPECT_EQ(e.key, bad.key);
@@ -178,6 +178,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
                 "3 0 2 1\n3 0 1 3\n3 0 3 53\n3 1 2 3\n",
                 "container.file", "face 3 names vertex 53 of a mesh with 4 (numbered from 0)"},
+        BadMesh{"Device", "/dev/zero", "", "container.file", "is not a regular file"},
         BadMesh{"PlyByItsFirstLine", "endless.mesh", "ply\nformat ascii 1.0\nelement vertex 3\n",
                 "container.file", "its PLY header has no 'end_header' line"}),
     [](const ::testing::TestParamInfo<BadMesh>& info) { return info.param.name; });
