@@ -28,7 +28,7 @@ CostEstimate estimate_cost(const PreparedRun& run) {
   CostEstimate e;
   e.max_steps = std::int64_t(std::ceil(s.stop.time_s.value() / s.solver.timestep_s));
   const double steps = double(e.max_steps) * s.solver.substeps;  // each substep costs a step
-  const bool frozen_bed = s.solver.freeze && !s.vibration.amplitude_m;
+  const bool frozen_bed = freeze_on(s) && !s.vibration.amplitude_m;
   const double n = s.particles.count;
   const double bodies_low = frozen_bed ? std::min(n, kFrozenBedLow) : n / 4;
   const double bodies_high = frozen_bed ? std::min(n, kFrozenBedHigh) : n;

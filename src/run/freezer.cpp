@@ -225,6 +225,21 @@ void Freezer::hold_balanced_spheres(World& world, double t_s) {
   const bool kicking = settings_.balance_kick_m_per_s > 0;
   // Without kicks the counts stay empty: nothing to keep, and nothing in the checkpoint.
   if (kicking && kicks_.size() < size_t(world.body_count())) kicks_.resize(size_t(world.body_count()), 0);
+  // The bodies unsettled before any is held: a balanced sphere with one of them within the
+  // freeze distance would not freeze yet anyway, and what moves near it may still tip it.
+  // The kick stands in for that push only where nothing moves (docs/physics.md): kicking
+  // spheres of a batch that is still sorting itself out stirred it into misplaced patches.
+  unsettled_.clear();
+  if (kicking) {
+    for (int u : unsettled_ids_) unsettled_.insert(u, world.position_m(u));
+  }
+  const double quiet_r2 = settings_.freeze_distance_m * settings_.freeze_distance_m;
+  const auto quiet_around = [&](int id) {
+    const Eigen::Vector3d p = world.position_m(id);
+    bool near = false;
+    unsettled_.for_each_near(p, settings_.freeze_distance_m, [&](int u) { near = near || (world.position_m(u) - p).squaredNorm() < quiet_r2; });
+    return !near;
+  };
   std::vector<int> resting;
   resting.reserve(settled_.size());
   // still_since_s_ is when the body last became still; it settled settle_time later.
@@ -244,7 +259,7 @@ void Freezer::hold_balanced_spheres(World& world, double t_s) {
     }
     unsettled_ids_.push_back(id);
     ++balanced_holds_;
-    if (kicking && s.tip_direction != Eigen::Vector2d::Zero()) {
+    if (kicking && s.tip_direction != Eigen::Vector2d::Zero() && quiet_around(id)) {
       world.kick(id, settings_.balance_kick_m_per_s * Eigen::Vector3d(s.tip_direction.x(), s.tip_direction.y(), 0));
       ++kicks_[size_t(id)];
       restart_settling(id);  // kicked: it must settle again, and its hold restarts

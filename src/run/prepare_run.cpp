@@ -30,13 +30,13 @@ void resolve_defaults(ScenarioSpec& s, const Container& c) {
   s.solver.sleep_linear_m_per_s = sleep_linear_m_per_s(s);
   s.solver.sleep_angular_rad_per_s = sleep_angular_rad_per_s(s);
   s.stop.rest_speed_m_per_s = rest_speed_m_per_s(s);
+  s.solver.freeze = freeze_on(s);
+  s.solver.settle_drift_m = settle_drift_m(s);
+  s.solver.balance_kick_m_per_s = balance_kick_m_per_s(s);
   s.solver.freeze_distance_m = freeze_distance_m(s);
   s.solver.thaw_distance_m = thaw_distance_m(s);
   s.solver.freeze_margin_m = freeze_margin_m(s);
   s.solver.restitution_threshold_m_per_s = restitution_threshold_m_per_s(s);
-  // A frozen body cannot ride a moving wall: a vibrated scene does not freeze. (Its bodies
-  // sleep only once the shaking is over: run/run_driver.cpp.)
-  if (s.vibration.amplitude_m) s.solver.freeze = false;
   s.stop.time_s = stop_time_s(s);
 }
 
@@ -56,18 +56,8 @@ void check_capacity(const ScenarioSpec& s, const Container& c, Diagnostics& diag
   }
 }
 
-// A run of more steps than a century of wall time is a typo (a step of 1e-300 s, a stop.time
-// of 1e300 s); checked on the resolved stop.time, which defaults from the feed.
-constexpr double kMaxSteps = 1e12;
-
+// A run shorter than one step (validate() refuses one of more than 10^12 steps).
 void check_steps(const ScenarioSpec& s, Diagnostics& diag) {
-  const double steps = s.stop.time_s.value() / s.solver.timestep_s;
-  if (!(steps <= kMaxSteps)) {
-    const std::string key = s.locations.count("stop.time") ? "stop.time" : "solver.timestep";
-    diag.error(location_of(s, key), key,
-               "gives " + fmt(steps) + " steps (stop.time " + fmt(s.stop.time_s.value()) + " s / solver.timestep " +
-                   fmt(s.solver.timestep_s) + " s), more than 10^12; a run must end within a century");
-  }
   if (s.stop.time_s.value() < s.solver.timestep_s) {
     diag.error(location_of(s, "stop.time"), "stop.time",
                "must be >= solver.timestep = " + fmt(s.solver.timestep_s) + " s (got " + fmt(s.stop.time_s.value()) + ")");

@@ -111,7 +111,7 @@ FreezeSettings freeze_settings(const ScenarioSpec& spec, const Container& contai
   f.settle_linear_m_per_s = spec.solver.sleep_linear_m_per_s.value();
   f.settle_angular_rad_per_s = spec.solver.sleep_angular_rad_per_s.value();
   f.settle_time_s = spec.solver.sleep_time_s;
-  if (spec.solver.settle_drift_m.value_or(0) > 0) f.settle_drift_m = spec.solver.settle_drift_m;  // 0: off
+  if (settle_drift_m(spec) > 0) f.settle_drift_m = settle_drift_m(spec);  // 0: off
   // Bodies touch at up to twice their bounding radius (cubes: corner to corner), plus
   // Bullet's contact slack; recalls are redone after a move of a quarter size.
   const double size_m = particle_size_m(spec.particles);
@@ -124,7 +124,7 @@ FreezeSettings freeze_settings(const ScenarioSpec& spec, const Container& contai
     f.wall_planes = container.wall_planes();
   }
   f.balance_hold_s = spec.solver.balance_hold_s;
-  f.balance_kick_m_per_s = spec.solver.balance_kick_m_per_s;
+  f.balance_kick_m_per_s = balance_kick_m_per_s(spec);
   // Surfaces within 2 % of a size touch (a resting contact overlaps by about 0.1 %). A wall
   // touch up to 1 % of a size above the centre still counts as a support (a vertical wall
   // props a sphere at its equator); a sphere's touch must be 1 % of a size below it.
@@ -149,7 +149,7 @@ double energy_budget_per_body_j(const ScenarioSpec& spec, const Container& conta
   const double wall_speed_m_per_s =
       spec.vibration.amplitude_m ? 2 * kTwoPi * spec.vibration.frequency_hz * *spec.vibration.amplitude_m : 0.0;
   const double speed_m_per_s = spec.feed.speed_m_per_s + spec.feed.spin_rad_per_s * size_m +
-                               spec.solver.balance_kick_m_per_s + wall_speed_m_per_s;
+                               balance_kick_m_per_s(spec) + wall_speed_m_per_s;
   const double budget_j = mass_kg * (std::abs(spec.gravity_m_per_s2) * drop_m + 0.5 * speed_m_per_s * speed_m_per_s);
   return std::max(budget_j, mass_kg * 9.81 * size_m);
 }
@@ -245,7 +245,7 @@ class Loop {
         size_m_(particle_size_m(run.spec.particles)),
         energy_per_body_j_(energy_budget_per_body_j(run.spec, run.container)) {
     add_container_walls(world_, container_, spec_.container);
-    s_.next_frame_s = spec_.output.trajectory_interval_s > 0 ? 0.0 : kNever;
+    s_.next_frame_s = spec_.output.trajectory_interval_s > 0 ? spec_.output.trajectory_start_s : kNever;
     s_.next_render_s = spec_.render.interval_s.value_or(0.0) > 0 ? 0.0 : kNever;
   }
 
@@ -313,7 +313,7 @@ class Loop {
       }
       // Idle: nothing moves and no effect depends on time, so jump to the next event.
       if (asleep) {
-        if (spec_.solver.freeze) freezer_.update(world_, s_.t_s, /*force=*/true);
+        if (freezing()) freezer_.update(world_, s_.t_s, /*force=*/true);
         const double next = std::min({s_.feeding ? s_.next_feed_s : kNever, s_.next_sample_s, s_.next_frame_s,
                                       s_.next_render_s, t_end});
         if (next > s_.t_s) {
@@ -334,7 +334,7 @@ class Loop {
       world_.step();
       ++s_.steps;
       s_.t_s += dt_;
-      if (spec_.solver.freeze) freezer_.update(world_, s_.t_s);
+      if (freezing()) freezer_.update(world_, s_.t_s);
       if (spec_.stop.when == StopWhen::Settled && all_fed) {
         s_.rest_elapsed_s =
             world_.max_speed_m_per_s() < spec_.stop.rest_speed_m_per_s.value() ? s_.rest_elapsed_s + dt_ : 0.0;
@@ -409,6 +409,11 @@ class Loop {
       if (spec_.solver.sleeping) world_.allow_sleeping();  // the bodies carry their own restored states
     }
   }
+
+  // A frozen body is a static collider and cannot ride a moving wall: a shaken scene freezes
+  // nothing until its walls have stopped (a rule stated in the resolved scenario,
+  // scenario/implicit_rules.h).
+  bool freezing() const { return freeze_on(spec_) && (!wall_motion_.present() || s_.shaking_over); }
 
   // The walls come to rest where they started (the shaking ends at a whole period) and are
   // static again: Bullet keeps every body touching an active kinematic wall awake.

@@ -4,6 +4,7 @@
 
 #include <toml++/toml.h>
 
+#include "scenario/implicit_rules.h"
 #include "sim/world.h"
 
 namespace packsim {
@@ -48,6 +49,7 @@ nlohmann::json make_summary(const ScenarioSpec& spec, const RunResult& r, const 
   j["balanced_holds"] = r.balanced_holds;
   j["balance_kicks"] = r.balance_kicks;
   j["settings"] = toml_to_json(info.resolved_toml);
+  j["rules"] = implicit_rules(spec);  // what no key names (scenario/implicit_rules.h)
   j["files"] = {{"packing", "packing.dump"},
                 {"timeseries", "timeseries.csv"},
                 {"resolved_scenario", "scenario.resolved.toml"}};

@@ -26,6 +26,7 @@ class KeyLister {
   template <class T>
   void integer(const char* key, const T&, const schema::Key& k) { add(key, k); }
   void boolean(const char* key, const bool&, const schema::Key& k) { add(key, k); }
+  void optional_boolean(const char* key, const std::optional<bool>&, const schema::Key& k) { add(key, k); }
   void string(const char* key, const std::string&, const schema::Key& k) { add(key, k); }
   template <class E, class Values>
   void choice(const char* key, const E&, const Values&, const schema::Key& k) { add(key, k); }

@@ -135,6 +135,13 @@ class TomlReader {
     else type_error(dotted(name), *n, "true or false");
   }
 
+  void optional_boolean(const char* name, std::optional<bool>& field, const schema::Key&) {
+    const toml::node* n = lookup(name);
+    if (!n) return;
+    if (const auto* b = n->as_boolean()) field = b->get();
+    else type_error(dotted(name), *n, "true or false");
+  }
+
   void string(const char* name, std::string& field, const schema::Key&) {
     const toml::node* n = lookup(name);
     if (!n) return;

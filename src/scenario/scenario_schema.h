@@ -7,7 +7,8 @@
 //   number(key, double, Key)              float; an integer is accepted
 //   optional_number(key, optional<double>, Key)
 //   integer(key, int or uint64_t, Key)    a float is a type error
-//   boolean(key, bool, Key)   string(key, std::string, Key)
+//   boolean(key, bool, Key)   optional_boolean(key, optional<bool>, Key)
+//   string(key, std::string, Key)
 //   choice(key, Enum, std::array<Enum, N> values, Key)   words from to_string(Enum)
 //   point(key, array<double, 3>, Key)     points(key, vector<array<double, 3>>, Key)
 //   section(name, fn)                     [name] table; fn() visits its keys
@@ -139,8 +140,8 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
                     Key::in("rad/s").unset_means(kDefaultSleepAngularRadPerS, "6 rad/s"));
   v.number("sleep_time", s.sleep_time_s, Key::in("s"));
   v.optional_number("settle_drift", s.settle_drift_m,
-                    Key::in("m").unset_means("off, as 0: settled means below the sleeping speeds for sleep_time"));
-  v.boolean("freeze", s.freeze, Key{});
+                    Key::in("m").unset_means(0.0, "0: settled means below the sleeping speeds for sleep_time"));
+  v.optional_boolean("freeze", s.freeze, Key{}.unset_means("on for spheres, off for cubes"));
   v.optional_number("freeze_distance", s.freeze_distance_m,
                     Key::in("m").unset_means(kDefaultFreezeDistanceSizes * particle_size_m(particles), "3 particle sizes"));
   v.optional_number("thaw_distance", s.thaw_distance_m,
@@ -148,7 +149,8 @@ void visit_solver(V& v, S& s, const ParticlesSpec& particles) {
   v.optional_number("freeze_margin", s.freeze_margin_m,
                     Key::in("m").unset_means(kDefaultFreezeMarginSizes * particle_size_m(particles), "0.02 particle sizes"));
   v.number("balance_hold", s.balance_hold_s, Key::in("s"));
-  v.number("balance_kick", s.balance_kick_m_per_s, Key::in("m/s"));
+  v.optional_number("balance_kick", s.balance_kick_m_per_s,
+                    Key::in("m/s").unset_means(kDefaultBalanceKickSizesPerS * particle_size_m(particles), "4 particle sizes per second"));
   v.number("freeze_interval", s.freeze_interval_s, Key::in("s"));
   v.choice("friction", s.friction, kFrictionModels, Key{});
   v.number("erp", s.erp, Key{});
@@ -173,6 +175,7 @@ void visit_stop(V& v, S& s, const ParticlesSpec& particles) {
 template <class V, class O>
 void visit_output(V& v, O& o, const ParticlesSpec& particles) {
   v.number("trajectory_interval", o.trajectory_interval_s, Key::in("s"));
+  v.number("trajectory_start", o.trajectory_start_s, Key::in("s").used_if(o.trajectory_interval_s > 0));
   v.number("timeseries_interval", o.timeseries_interval_s, Key::in("s"));
   v.integer("checkpoint_every", o.checkpoint_every, Key{});
   v.number("checkpoint_interval", o.checkpoint_interval_s, Key::in("s").used_if(o.checkpoint_every > 0));

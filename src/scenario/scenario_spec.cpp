@@ -38,6 +38,11 @@ double freeze_distance_m(const ScenarioSpec& s) {
 double freeze_margin_m(const ScenarioSpec& s) {
   return s.solver.freeze_margin_m.value_or(kDefaultFreezeMarginSizes * particle_size_m(s.particles));
 }
+bool freeze_on(const ScenarioSpec& s) { return s.solver.freeze.value_or(s.particles.shape == ParticleShape::Sphere); }
+double settle_drift_m(const ScenarioSpec& s) { return s.solver.settle_drift_m.value_or(0.0); }
+double balance_kick_m_per_s(const ScenarioSpec& s) {
+  return s.solver.balance_kick_m_per_s.value_or(kDefaultBalanceKickSizesPerS * particle_size_m(s.particles));
+}
 double thaw_distance_m(const ScenarioSpec& s) {
   return s.solver.thaw_distance_m.value_or(kDefaultThawDistanceSizes * particle_size_m(s.particles));
 }

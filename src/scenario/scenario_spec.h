@@ -21,11 +21,15 @@ enum class ParticleShape { Sphere, Cube };
 enum class Precision { Float, Double };
 enum class StopWhen { Settled, Time };
 
+// Coefficient of restitution of particles and walls alike: what a rigid bed needs to be
+// disturbed by a landing no more than the paper's soft one (docs/physics.md, "Restitution").
+inline constexpr double kDefaultRestitution = 0.1;
+
 // The wall material of the container. Pair values are mixed with the particle's (sim/contact_mixing.h).
 struct WallMaterialSpec {
   double friction = 0.3;          // sliding friction coefficient, dimensionless
   double rolling_friction = 0.001;  // rolling friction coefficient, dimensionless (torque arm / radius)
-  double restitution = 0.5;       // coefficient of restitution, dimensionless
+  double restitution = kDefaultRestitution;  // coefficient of restitution, dimensionless
 };
 
 struct ContainerSpec {
@@ -57,7 +61,7 @@ struct MaterialSpec {
   double density_kg_per_m3 = 2500.0;
   double friction = 0.3;
   double rolling_friction = 0.001;
-  double restitution = 0.5;
+  double restitution = kDefaultRestitution;
   std::optional<double> stiffness_n_per_m;   // soft contact: only when given (with damping)
   std::optional<double> damping_n_s_per_m;
   double fraction = 1.0;  // relative feed probability
@@ -84,18 +88,21 @@ struct SolverSpec {
   std::optional<double> sleep_angular_rad_per_s;  // default: 6 rad/s
   double sleep_time_s = 0.1;
   // Freezing judges settling over a window instead (run/freezer.h): a body still within this
-  // distance of where it was sleep_time ago has settled. Unset or 0: below the sleeping
-  // speeds at every step of sleep_time.
+  // distance of where it was sleep_time ago has settled. 0: below the sleeping speeds at
+  // every step of sleep_time, the default: the window freezes the spheres of batches of 20 and
+  // more before they have found their nodes (docs/results.md, Fig. A4b).
   std::optional<double> settle_drift_m;
-  // Freezing settled bodies far from any moving one (run/freezer.h).
-  bool freeze = false;
+  // Freezing settled bodies far from any moving one (run/freezer.h). Default: on for spheres,
+  // whose crystal it leaves as it is (docs/accuracy.md); off for cubes, where that is not measured.
+  std::optional<bool> freeze;
   std::optional<double> freeze_distance_m;  // default: 3 particle sizes
   std::optional<double> thaw_distance_m;    // default: kDefaultThawDistanceSizes particle sizes
   // A settled sphere freezes only if its centre lies at least this far inside the hull of its
   // supports (geometry/support_margin.h); negative: no check. Default kDefaultFreezeMarginSizes.
   std::optional<double> freeze_margin_m;
   double balance_hold_s = 10.0;  // a balanced sphere still this long freezes after all
-  double balance_kick_m_per_s = 0.0;  // a balanced sphere is kicked this fast to tip it; 0: never
+  // A balanced sphere is kicked this fast to tip it; 0: never. Default: kDefaultBalanceKickSizesPerS.
+  std::optional<double> balance_kick_m_per_s;
   double freeze_interval_s = 0.05;
   // Contact solver tuning (docs/accuracy.md): how friction rows are built, the fraction of a
   // penetration corrected per step (Bullet's contact ERP), the constraint force mixing of
@@ -118,6 +125,7 @@ struct StopSpec {
 
 struct OutputSpec {
   double trajectory_interval_s = 0.0;  // 0 = no trajectory dump
+  double trajectory_start_s = 0.0;     // the first frame; then every trajectory_interval_s
   double timeseries_interval_s = 0.05;
   // Checkpoints (packsim run --resume): every `checkpoint_every` batches the run passes
   // through a checkpoint (0 = never); the file is written when `checkpoint_interval_s` of wall
@@ -186,6 +194,9 @@ double freeze_margin_m(const ScenarioSpec& s);         // default: kDefaultFreez
 double restitution_threshold_m_per_s(const ScenarioSpec& s);  // default: kDefaultRestitutionThresholdSizesPerS
 // Not size-dependent: stop.time, else 30 s after the last batch is released.
 double stop_time_s(const ScenarioSpec& s);  // default: (batches - 1) x feed.interval + kDefaultStopAfterFeedS
+bool freeze_on(const ScenarioSpec& s);      // default: spheres freeze, cubes do not
+double settle_drift_m(const ScenarioSpec& s);  // default: 0, settled by speed
+double balance_kick_m_per_s(const ScenarioSpec& s);  // default: kDefaultBalanceKickSizesPerS
 
 // The defaults themselves, for the writer and the docs.
 double default_sleep_linear_m_per_s(const ParticlesSpec& p);
@@ -198,6 +209,8 @@ inline constexpr double kDefaultRestitutionThresholdSizesPerS = 0.2;
 inline constexpr double kDefaultFreezeDistanceSizes = 3.0;
 inline constexpr double kDefaultThawDistanceSizes = 1.2;
 inline constexpr double kDefaultFreezeMarginSizes = 0.02;
+// Balanced spheres are kicked at 4 d/s, just above the settling speed of 3 d/s (docs/physics.md).
+inline constexpr double kDefaultBalanceKickSizesPerS = 4.0;
 inline constexpr double kDefaultStopAfterFeedS = 30.0;
 
 const char* to_string(ContainerKind k);

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "scenario/implicit_rules.h"
 #include "scenario/number_format.h"
 #include "scenario/scenario_schema.h"
 
@@ -38,6 +39,12 @@ class TomlWriter {
 
   void boolean(const char* key, bool x, const schema::Key& k) {
     if (k.used) line(key, x ? "true" : "false", k);
+  }
+
+  void optional_boolean(const char* key, const std::optional<bool>& x, const schema::Key& k) {
+    if (!k.used) return;
+    if (x) return boolean(key, *x, k);
+    frames_.back().body += "# " + std::string(key) + " not set: " + k.unset_note + "\n";
   }
 
   void string(const char* key, const std::string& s, const schema::Key& k) {
@@ -127,6 +134,7 @@ std::string write_resolved_toml(const ScenarioSpec& spec) {
   head +=
       ".\n# Every value the run uses, defaults included; units and meanings in "
       "scenarios/README.md.\n";
+  for (const std::string& rule : implicit_rules(spec)) head += "# rule: " + rule + "\n";
   if (spec.container.kind == ContainerKind::Mesh)
     head += "# container.file is relative to the folder of the scenario it was read from.\n";
   return head + "\n" + writer.text();

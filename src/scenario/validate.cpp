@@ -195,7 +195,7 @@ void check_solver(Checker& c, const SolverSpec& s) {
   c.optional_at_least("solver.settle_drift", s.settle_drift_m, 0);
   c.greater("solver.freeze_interval", s.freeze_interval_s, 0);
   c.at_least("solver.balance_hold", s.balance_hold_s, 0);
-  c.at_least("solver.balance_kick", s.balance_kick_m_per_s, 0);
+  c.optional_at_least("solver.balance_kick", s.balance_kick_m_per_s, 0);
   if (s.freeze_margin_m && !std::isfinite(*s.freeze_margin_m)) c.fail("solver.freeze_margin", "must be a finite number", *s.freeze_margin_m);
   c.greater("solver.sleep_time", s.sleep_time_s, 0);
   if (!(s.erp > 0 && s.erp <= 1)) c.fail("solver.erp", "must be in (0, 1]", s.erp);
@@ -446,7 +446,8 @@ void check(Checker& c, const ScenarioSpec& s) {
     if (s.stop.time_s) {
       c.fail("stop.time", most, *s.stop.time_s);
     } else {
-      c.fail_at("stop.time", "feed.interval",
+      // Shown at the step when it was given, else at the feed interval that makes the run long.
+      c.fail_at("stop.time", s.locations.count("solver.timestep") ? "solver.timestep" : "feed.interval",
                 most + " (got " + shortest_number(stop_time_s(s)) +
                     " s, what it resolves to when unset: 30 s after the last batch, fed every feed.interval)");
     }
@@ -494,14 +495,15 @@ void validate(const ScenarioSpec& spec, Diagnostics& diag) {
   // A body thaws its frozen neighbours as it leaves its settling ball (run/freezer.h): to
   // reach all it could touch before it leaves the next one, the ball must fit in the margin
   // the thaw distance keeps beyond touching.
-  if (const auto& drift = spec.solver.settle_drift_m; drift && *drift > 0) {
+  if (const double drift_m = settle_drift_m(spec); drift_m > 0) {
     const double most_m = thaw_distance_m(spec) - particle_size_m(spec.particles);
-    if (!(*drift < most_m)) {
-      c.fail("solver.settle_drift", "must be < solver.thaw_distance - 1 particle size = " + shortest_number(most_m) + " m", *drift);
+    if (!(drift_m < most_m)) {
+      c.fail("solver.settle_drift", "must be < solver.thaw_distance - 1 particle size = " + shortest_number(most_m) + " m", drift_m);
     }
   }
   check_stop(c, spec.stop);
   c.at_least("output.trajectory_interval", spec.output.trajectory_interval_s, 0);
+  c.at_least("output.trajectory_start", spec.output.trajectory_start_s, 0);
   c.greater("output.timeseries_interval", spec.output.timeseries_interval_s, 0);
   c.at_least("output.checkpoint_every", spec.output.checkpoint_every, 0);
   c.at_least("output.alignment_every", spec.output.alignment_every, 0);

@@ -230,8 +230,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "solver.timestep", "must be <= feed.interval = 0.003 s"},
         BadInput{"shaking_wider_than_the_container", kBase + "[vibration]\namplitude = 0.2\nfrequency = 0.5\n", "5:13",
                  "vibration.amplitude", "the container's largest extent"},
-        BadInput{"steps_past_a_century", kBase + "[solver]\ntimestep = 1e-12\n", "5:12", "solver.timestep",
-                 "more than 10^12; a run must end within a century"},
+        BadInput{"steps_past_a_century", kBase + "[solver]\ntimestep = 1e-12\n", "5:12", "stop.time",
+                 "1e12 steps of solver.timestep = 1e-12 s"},
         BadInput{"count_near_int_max", kBase + "[particles]\ncount = 2147483000\n[feed]\nbatch = 2\n", "5:9",
                  "particles.count", "must be in [1, 100000000]"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
@@ -273,6 +273,21 @@ TEST(Cli, TrajectoryHasOneFramePerIntervalOfSimulatedTime) {
   // Feeding is one sphere per 0.5 s: frame k shows k + 1 spheres until all 4 are in.
   for (size_t k = 0; k < frames.size(); ++k) {
     EXPECT_EQ(frames[k].snapshot.particles.size(), std::min<size_t>(k + 1, 4)) << "frame " << k;
+  }
+}
+
+TEST(Cli, TrajectoryStartsAtTrajectoryStart) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), kSmall + "[output]\ntrajectory_interval = 0.5\ntrajectory_start = 1.0\n");
+  ASSERT_EQ(run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("out")).exit_status, 0);
+  const nlohmann::json s = read_json(dir.file("out/summary.json"));
+  std::ifstream in(dir.file("out/trajectory.dump"));
+  const auto frames = read_lammps_dump(in, "trajectory.dump");
+  const double t_end = s["simulated_seconds"].get<double>();
+  // Frames at t = 1.0, 1.5, ...: the first shows the 3 spheres fed at 0, 0.5 and 1.0 s.
+  ASSERT_EQ(int(frames.size()), int(std::floor((t_end - 1.0) / 0.5 + 1e-9)) + 1);
+  for (size_t k = 0; k < frames.size(); ++k) {
+    EXPECT_EQ(frames[k].snapshot.particles.size(), std::min<size_t>(k + 3, 4)) << "frame " << k;
   }
 }
 

@@ -20,11 +20,10 @@ namespace {
 // (interval 0), a trajectory frame every simulated second, and balanced spheres kicked: every
 // kind of output and state a resume must continue.
 const std::string kCheckpointed =
-    "seed = 7\n"
+    "seed = 5\n"  // a seed whose balanced spheres are kicked (once) with the default devices
     "[container]\nkind = \"tetra1\"\nedge = 0.1\n"
     "[particles]\ncount = 60\ndiameter = 0.005\n"
     "[feed]\ninterval = 0.3\n"
-    "[solver]\nfreeze = true\nbalance_kick = 0.02\nsettle_drift = 0.0005\n"
     "[output]\ntrajectory_interval = 1.0\ncheckpoint_every = 5\ncheckpoint_interval = 0\n";
 
 nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_text(path)); }

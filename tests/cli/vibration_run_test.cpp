@@ -48,8 +48,38 @@ TEST(VibrationRun, ShakesKeepsEverythingAwakeAndStaysInside) {
   EXPECT_EQ(s["analysis"]["escaped"], 0);
   EXPECT_LT(s["analysis"]["max_wall_overlap_d"].get<double>(), 0.05) << "positions are in the container's frame";
   const std::string resolved = read_text(dir.file("run/scenario.resolved.toml"));
-  EXPECT_NE(resolved.find("freeze = false"), std::string::npos) << resolved;
+  // Freezing is on (the spheres' default) and waits for the shaking to stop, as the resolved
+  // scenario and the summary say; then it runs.
+  EXPECT_NE(resolved.find("freeze = true"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("# rule: solver.freeze: nothing freezes until the walls stop shaking"), std::string::npos) << resolved;
+  ASSERT_EQ(s["rules"].size(), 2u) << s["rules"];
+  EXPECT_EQ(s["rules"][0].get<std::string>().rfind("solver.freeze: ", 0), 0u) << s["rules"];
   EXPECT_NE(resolved.find("[vibration]"), std::string::npos) << resolved;
+}
+
+// Shaken for the first second of a 3 s feed: nothing freezes while the walls move (a frozen
+// body could not ride them), and the freezer runs once they have stopped.
+TEST(VibrationRun, FreezingWaitsForTheShakingToStopAndThenResumes) {
+  TempDir dir;
+  write_text(dir.file("s.toml"), "seed = 2\n[container]\nkind = \"tetra1\"\nedge = 0.06\n"
+                                 "[particles]\ncount = 12\ndiameter = 0.005\n[feed]\ninterval = 0.25\n"
+                                 "[vibration]\namplitude = 0.001\nfrequency = 30\nstop = 1.0\n"
+                                 "[output]\ntimeseries_interval = 0.01\n");
+  const CommandResult r = run_packsim("run " + dir.file("s.toml") + " --out " + dir.file("run"));
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const nlohmann::json s = summary_of(dir.file("run"));
+  EXPECT_GT(s["freezes"].get<int>(), 0) << "freezing did not resume after the shaking";
+  // timeseries.csv: t_s, particles, ..., awake (dynamic and not asleep): every body is awake
+  // while the walls shake, so none is frozen.
+  const auto rows = csv_rows(read_text(dir.file("run/timeseries.csv")));
+  ASSERT_GT(rows.size(), 2u);
+  int shaking_rows = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    if (std::stod(rows[i][0]) >= 1.0) break;
+    ++shaking_rows;
+    EXPECT_EQ(rows[i][5], rows[i][1]) << "frozen or asleep while shaking, t = " << rows[i][0];
+  }
+  EXPECT_GT(shaking_rows, 50);
 }
 
 TEST(VibrationRun, AbsentSectionMeansStaticWalls) {

@@ -30,3 +30,14 @@ def small_run_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp("cli") / "hsp30"
     cli("run", HSP, "--set", "particles.count=30", "--out", out)
     return out
+
+
+@pytest.fixture(scope="session")
+def crystal_run_dir(tmp_path_factory):
+    """The default scenario cut to 35 spheres, run by the CLI once for the session: the
+    headline case of tests/run/run_driver_test.cpp, a perfect crystal on its seeds. (At 30
+    the last sphere of seed 1 lands over an open node of the layer below, a vacancy with one
+    sphere over it: the top of a run at e = 0.1 is rough.)"""
+    out = tmp_path_factory.mktemp("cli") / "hsp35"
+    cli("run", HSP, "--set", "particles.count=35", "--out", out)
+    return out

@@ -37,9 +37,9 @@ def test_labels_are_arrays_with_one_value_per_particle(small_run_dir):
     np.testing.assert_array_equal(a.interior, frame.columns["interior"] == 1)
 
 
-def test_the_ideal_crystal_minus_one_sphere_has_one_vacancy(small_run_dir):
-    frame = packsim.read_dump(small_run_dir / "packing.dump")
-    scenario = packsim.Scenario.load(small_run_dir / "scenario.resolved.toml")
+def test_the_ideal_crystal_minus_one_sphere_has_one_vacancy(crystal_run_dir):
+    frame = packsim.read_dump(crystal_run_dir / "packing.dump")
+    scenario = packsim.Scenario.load(crystal_run_dir / "scenario.resolved.toml")
     full = packsim.analyze(frame, scenario=scenario)
     assert full["vacancies"] == 0 and full["lattice_within_0_05d"] == 1
     # Remove the lowest sphere (the apex node, covered by the ones above it): one vacancy.
@@ -149,11 +149,11 @@ def test_a_run_written_again_is_its_packing_dump(small_run_dir, tmp_path):
     assert (tmp_path / "again.dump").read_bytes() == (small_run_dir / "packing.dump").read_bytes()
 
 
-def test_the_vacancy_list_names_the_hole_and_its_cover(small_run_dir):
-    frame = packsim.read_dump(small_run_dir / "packing.dump")
+def test_the_vacancy_list_names_the_hole_and_its_cover(crystal_run_dir):
+    frame = packsim.read_dump(crystal_run_dir / "packing.dump")
     lowest = int(np.argmin(frame.positions[:, 2]))
     keep = np.arange(len(frame)) != lowest
-    a = packsim.analyze(frame.positions[keep], ids=frame.ids[keep], scenario=small_run_dir / "scenario.resolved.toml")
+    a = packsim.analyze(frame.positions[keep], ids=frame.ids[keep], scenario=crystal_run_dir / "scenario.resolved.toml")
     assert len(a.vacancies) == 1
     v = a.vacancies[0]
     assert v["layer"] == 1

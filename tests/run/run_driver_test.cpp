@@ -17,6 +17,7 @@ namespace packsim {
 namespace {
 
 constexpr double kD = 0.005;
+constexpr double kPi = 3.14159265358979323846;
 
 // The HSP drop protocol of the paper (Table A1 material, N_B = 1, T_B = 0.5 s) at `count`.
 std::string hsp_scenario(int count) {
@@ -117,7 +118,9 @@ TEST(IdleSkipping, SleepingWorldJumpsToTheNextFeedAndSteppingCoversTheRest) {
   // Every simulated second is either stepped or skipped.
   EXPECT_NEAR(r.steps * dt + r.skipped_s, r.simulated_s, 1e-6);
 
-  const RunResult awake = run_simulation(prepared(hsp_scenario(6), {{"solver.sleeping", "false"}}), none);
+  // Neither sleeping nor freezing (a frozen body counts as asleep): every step is stepped.
+  const RunResult awake =
+      run_simulation(prepared(hsp_scenario(6), {{"solver.sleeping", "false"}, {"solver.freeze", "false"}}), none);
   EXPECT_EQ(awake.skipped_s, 0.0);
   EXPECT_NEAR(awake.steps * dt, awake.simulated_s, 1e-6);
   EXPECT_GT(awake.steps, r.steps);
@@ -136,7 +139,7 @@ TEST(EffectSelection, AnUnnamedEffectCreatesNoWork) {
   EXPECT_EQ(std::count(on.effects.begin(), on.effects.end(), "rolling_friction"), 1);
 }
 
-TEST(Timeseries, EgMatchesTheFinalPositionsAndKineticEnergyEndsAtZero) {
+TEST(Timeseries, EgMatchesTheFinalPositionsAndKineticEnergyEndsBelowTheRestSpeed) {
   Collected c;
   const RunResult r = run_simulation(prepared(hsp_scenario(10)), c);
   ASSERT_FALSE(c.rows.empty());
@@ -145,8 +148,11 @@ TEST(Timeseries, EgMatchesTheFinalPositionsAndKineticEnergyEndsAtZero) {
   for (const ParticleRecord& p : r.final_snapshot.particles) eg += p.position_m.z() / kD;
   EXPECT_NEAR(last.eg, eg, 1e-9 * eg);
   EXPECT_EQ(last.particles, 10);
-  EXPECT_EQ(last.awake, 0);
-  EXPECT_EQ(last.kinetic_energy_j, 0.0);
+  // The run ends settled: asleep, or every body slower than stop.rest_speed (1 d/s) for
+  // stop.rest_time, when its kinetic energy is below that of all of them at that speed.
+  EXPECT_EQ(r.status, RunStatus::Settled);
+  const double mass_kg = 2500 * kPi / 6 * kD * kD * kD;
+  EXPECT_LT(last.kinetic_energy_j, 0.5 * mass_kg * kD * kD * last.particles);
   for (size_t i = 1; i < c.rows.size(); ++i) EXPECT_GE(c.rows[i].t_s, c.rows[i - 1].t_s);
 }
 

@@ -89,6 +89,7 @@ rest_time = 0.2
 
 [output]
 trajectory_interval = 0.1
+trajectory_start = 2.5
 timeseries_interval = 0.02
 checkpoint_every = 7
 checkpoint_interval = 30
@@ -177,7 +178,7 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(v.sleep_linear_m_per_s, 0.02);
   EXPECT_EQ(v.sleep_angular_rad_per_s, 2.0);
   EXPECT_EQ(v.sleep_time_s, 0.3);
-  EXPECT_TRUE(v.freeze);
+  EXPECT_EQ(v.freeze, std::optional<bool>(true));
   EXPECT_EQ(v.freeze_distance_m, 0.012);
   EXPECT_EQ(v.thaw_distance_m, 0.008);
   EXPECT_EQ(v.freeze_interval_s, 0.1);
@@ -198,6 +199,7 @@ TEST(ReadScenario, FullScenarioReadsEveryKey) {
   EXPECT_EQ(s.stop.rest_time_s, 0.2);
 
   EXPECT_EQ(s.output.trajectory_interval_s, 0.1);
+  EXPECT_EQ(s.output.trajectory_start_s, 2.5);
   EXPECT_EQ(s.output.timeseries_interval_s, 0.02);
   EXPECT_EQ(s.output.checkpoint_every, 7);
   EXPECT_EQ(s.output.checkpoint_interval_s, 30.0);
@@ -264,6 +266,8 @@ TEST(ReadScenario, EmptyFileGivesDefaults) {
   EXPECT_TRUE(s.solver.split_impulse);
   EXPECT_FALSE(s.solver.sleep_linear_m_per_s);
   EXPECT_FALSE(s.solver.settle_drift_m);  // unset: settled by speed
+  EXPECT_FALSE(s.solver.balance_kick_m_per_s);
+  EXPECT_FALSE(s.solver.freeze);
   EXPECT_EQ(s.stop.when, StopWhen::Settled);
   EXPECT_FALSE(s.stop.time_s);
   EXPECT_EQ(s.output.timeseries_interval_s, d.output.timeseries_interval_s);

@@ -87,6 +87,8 @@ ScenarioSpec resolved(ScenarioSpec s) {
   s.solver.freeze_distance_m = freeze_distance_m(s);
   s.solver.thaw_distance_m = thaw_distance_m(s);
   s.solver.freeze_margin_m = freeze_margin_m(s);
+  s.solver.settle_drift_m = settle_drift_m(s);
+  s.solver.balance_kick_m_per_s = balance_kick_m_per_s(s);
   return s;
 }
 
