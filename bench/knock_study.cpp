@@ -1,6 +1,6 @@
 // bench_knock: one landing on a bed, repeated over a grid of release points.
 // A buried vacancy of the flagship forms when a landing knocks a sphere that has a sphere
-// above it sideways into an open node (docs/performance.md, "How the defects form"). This
+// above it sideways into an open node (docs/lab/2026-12-17-flagship-studies.md, "Fourteen seeds, and how the defects form"). This
 // program replays such a landing on the bed as it was just before, cut down to the spheres
 // near the struck one, so that packsim's rigid contacts and the LIGGGHTS peer's soft ones
 // (bench/knock-study) can be asked the same question: how often does the struck sphere move?
