@@ -1,7 +1,7 @@
 // How particles change lattice nodes through the frames of a trajectory. A buried vacancy
 // is made, not left: in the flagship runs a landing knocks a sphere that has a sphere above
 // it off its node, into an open node beside it, and the hole stays unless the sphere above
-// tips in (docs/performance.md, "Fourteen seeds"). This list shows every such move and
+// tips in (docs/lab/2026-12-17-flagship-studies.md, "Fourteen seeds"). This list shows every such move and
 // whether, and when, the node it left was filled again, so the rate of knocks and of their
 // healing can be counted instead of traced by hand.
 #pragma once

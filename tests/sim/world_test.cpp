@@ -96,7 +96,7 @@ TEST(Incline, SphereRollsWithFiveSeventhsOfGSinTheta) {
 }
 
 // The groove of the HSP's edge MA (walls AMB and AMC), inclined at 45 degrees: spheres that
-// land near an edge roll into it and stack there (docs/performance.md, "Fourteen seeds"). A
+// land near an edge roll into it and stack there (docs/lab/2026-12-17-flagship-studies.md, "Fourteen seeds"). A
 // sphere alone in it must move down, at least as fast as rolling without slip on both walls
 // and at most as fast as sliding without friction. Rolling on two contacts turns about
 // n1 - n2 with effective radius R cos(phi/2), phi the angle between the wall normals, so
