@@ -290,11 +290,11 @@ void Freezer::freeze_far_from_unsettled(World& world, double t_s) {
   }
 }
 
-void Freezer::update(World& world, double t_s, bool force) {
+void Freezer::update(World& world, double t_s) {
   track_settling(world, t_s);
   thaw_near_moving(world);
   recall_near_dynamic(world);
-  if (force || t_s >= next_freeze_s_ - 5e-7) {
+  if (t_s >= next_freeze_s_ - 5e-7) {
     // Bodies thawed just now are not in settled_: they are candidates once they settle again.
     freeze_far_from_unsettled(world, t_s);
     retire_far_from_dynamic(world);

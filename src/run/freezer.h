@@ -79,9 +79,12 @@ struct FreezeSettings {
 class Freezer {
  public:
   explicit Freezer(const FreezeSettings& settings);
-  // After every step: thaw what moving bodies approach. Every interval (and whenever
-  // `force`): freeze settled bodies far from every unsettled one.
-  void update(World& world, double t_s, bool force = false);
+  // After every step: thaw what moving bodies approach. Every interval: freeze settled bodies
+  // far from every unsettled one.
+  void update(World& world, double t_s);
+  // When the next freeze pass is due: an idle run jumps to it, so that the passes keep their
+  // schedule whatever else the run stops for (outputs must not change the trajectory).
+  double next_pass_s() const { return next_freeze_s_; }
   // Checkpoints (World::save_state): the settling clocks, the next freeze pass and the counts.
   // restore_state() also re-files the world's frozen bodies, in id order.
   std::string save_state() const;

@@ -311,15 +311,20 @@ class Loop {
         status = spec_.stop.when == StopWhen::Time ? RunStatus::TimeReached : RunStatus::TimeLimit;
         break;
       }
-      // Idle: nothing moves and no effect depends on time, so jump to the next event.
+      // Idle: nothing moves and no effect depends on time, so jump to the next event. The
+      // freezer keeps its own schedule of passes, which may kick or thaw: the run stops at each
+      // pass and steps again if it did. Outputs are events to stop at but change nothing, so a
+      // run is the same whatever it writes (tested).
       if (asleep) {
-        if (freezing()) freezer_.update(world_, s_.t_s, /*force=*/true);
-        const double next = std::min({s_.feeding ? s_.next_feed_s : kNever, s_.next_sample_s, s_.next_frame_s,
-                                      s_.next_render_s, t_end});
-        if (next > s_.t_s) {
-          s_.skipped_s += next - s_.t_s;
-          s_.t_s = next;
-          continue;
+        if (freezing()) freezer_.update(world_, s_.t_s);
+        if (world_.all_asleep()) {
+          const double next = std::min({s_.feeding ? s_.next_feed_s : kNever, s_.next_sample_s, s_.next_frame_s,
+                                        s_.next_render_s, t_end, freezing() ? freezer_.next_pass_s() : kNever});
+          if (next > s_.t_s) {
+            s_.skipped_s += next - s_.t_s;
+            s_.t_s = next;
+            continue;
+          }
         }
       }
       if (wall_motion_.present() && !s_.shaking_over) {

@@ -109,6 +109,23 @@ TEST(Determinism, SameSeedSameDumpDifferentSeedDifferentDump) {
   EXPECT_NE(a, c);
 }
 
+// What a run writes must not change what it simulates: the freezer's passes keep their own
+// schedule while the run is idle, so output events (samples, frames) add nothing to it. A
+// trajectory traced from frames is then the run itself (docs/analysis.md, --moves).
+TEST(Determinism, OutputsDoNotChangeTheRun) {
+  NullObserver none;
+  const RunResult a = run_simulation(prepared(hsp_scenario(40)), none);
+  const RunResult b = run_simulation(prepared(hsp_scenario(40), {{"output.timeseries_interval", "0.013"},
+                                                                 {"output.trajectory_interval", "0.7"},
+                                                                 {"output.trajectory_start", "3.3"}}),
+                                     none);
+  EXPECT_GT(a.freezes, 0);
+  EXPECT_GT(a.skipped_s, 1.0) << "the run must be idle for a while for this to test anything";
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.freezes, b.freezes);
+  EXPECT_EQ(dump_text(a.final_snapshot), dump_text(b.final_snapshot));
+}
+
 TEST(IdleSkipping, SleepingWorldJumpsToTheNextFeedAndSteppingCoversTheRest) {
   NullObserver none;
   const PreparedRun run = prepared(hsp_scenario(6));
