@@ -20,7 +20,7 @@ namespace {
 // (interval 0), a trajectory frame every simulated second, and balanced spheres kicked: every
 // kind of output and state a resume must continue.
 const std::string kCheckpointed =
-    "seed = 5\n"  // a seed whose balanced spheres are kicked (once) with the default devices
+    "seed = 9\n"  // a seed whose balanced spheres are kicked (once) with the default devices
     "[container]\nkind = \"tetra1\"\nedge = 0.1\n"
     "[particles]\ncount = 60\ndiameter = 0.005\n"
     "[feed]\ninterval = 0.3\n"
